@@ -1,0 +1,38 @@
+# Top level of the Perception Neuron live viewer: one folder = one library or program.
+cmake_minimum_required(VERSION 3.25)
+project(mocap_viewer VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOCAP_BUILD_VIEWER "Build the OpenGL viewer (needs GLFW, ImGui, OSMesa)" ON)
+option(MOCAP_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(MOCAP_FUZZ "Build libFuzzer targets (clang only)" OFF)
+set(MOCAP_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined or thread")
+
+# Warnings on and kept at zero; third-party headers come in as SYSTEM.
+add_library(mocap_warnings INTERFACE)
+target_compile_options(mocap_warnings INTERFACE -Wall -Wextra)
+
+if(MOCAP_SANITIZE)
+  add_compile_options(-fsanitize=${MOCAP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${MOCAP_SANITIZE})
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/third_party)
+add_subdirectory(third_party)
+add_subdirectory(shaders)
+add_subdirectory(stream)
+if(MOCAP_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
+add_subdirectory(app)
+if(MOCAP_BUILD_TESTS OR MOCAP_FUZZ)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

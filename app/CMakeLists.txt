@@ -1,0 +1,14 @@
+# app/: the programs. mocap-viewer wires stream/ to viewer/; mocap-stream-sim is a sender.
+file(GLOB MOCAP_VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer_*.cpp)
+add_executable(mocap-viewer ${MOCAP_VIEWER_APP_SOURCES})
+target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_warnings)
+if(MOCAP_BUILD_VIEWER)
+  target_link_libraries(mocap-viewer PRIVATE mocap_viewer)
+  target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)
+endif()
+
+file(GLOB MOCAP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)
+if(MOCAP_SIM_SOURCES)
+  add_executable(mocap-stream-sim ${MOCAP_SIM_SOURCES})
+  target_link_libraries(mocap-stream-sim PRIVATE mocap_stream mocap_warnings)
+endif()

@@ -1,0 +1,65 @@
+// Euler orders: names, axes and rotation matrices.
+#include "stream/euler.h"
+
+#include <cctype>
+#include <cmath>
+
+namespace mocap {
+namespace {
+constexpr std::string_view kNames[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
+}
+
+std::string_view to_string(EulerOrder order) { return kNames[static_cast<int>(order)]; }
+
+std::optional<EulerOrder> parse_euler_order(std::string_view text) {
+  if (text.size() != 3) return std::nullopt;
+  for (int i = 0; i < 6; ++i) {
+    bool same = true;
+    for (int k = 0; k < 3; ++k)
+      same = same && std::toupper(static_cast<unsigned char>(text[k])) == kNames[i][k];
+    if (same) return static_cast<EulerOrder>(i);
+  }
+  return std::nullopt;
+}
+
+void axes_of(EulerOrder order, Axis out[3]) {
+  std::string_view name = to_string(order);
+  for (int k = 0; k < 3; ++k) out[k] = static_cast<Axis>(name[k] - 'X');
+}
+
+std::optional<EulerOrder> order_of(Axis a, Axis b, Axis c) {
+  const char name[3] = {static_cast<char>('X' + static_cast<int>(a)),
+                        static_cast<char>('X' + static_cast<int>(b)),
+                        static_cast<char>('X' + static_cast<int>(c))};
+  return parse_euler_order(std::string_view(name, 3));
+}
+
+glm::mat3 axis_rotation(Axis axis, float degrees) {
+  const float r = glm::radians(degrees);
+  const float c = std::cos(r), s = std::sin(r);
+  // glm is column-major: m[col][row].
+  glm::mat3 m(1.0f);
+  switch (axis) {
+    case Axis::X:
+      m[1][1] = c; m[1][2] = s;
+      m[2][1] = -s; m[2][2] = c;
+      break;
+    case Axis::Y:
+      m[0][0] = c; m[0][2] = -s;
+      m[2][0] = s; m[2][2] = c;
+      break;
+    case Axis::Z:
+      m[0][0] = c; m[0][1] = s;
+      m[1][0] = -s; m[1][1] = c;
+      break;
+  }
+  return m;
+}
+
+glm::mat3 euler_to_matrix(EulerOrder order, float a0, float a1, float a2) {
+  Axis ax[3];
+  axes_of(order, ax);
+  return axis_rotation(ax[0], a0) * axis_rotation(ax[1], a1) * axis_rotation(ax[2], a2);
+}
+
+}  // namespace mocap

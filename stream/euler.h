@@ -1,0 +1,32 @@
+// Euler rotation orders and the rotation a joint's rotation channels describe.
+#pragma once
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+#include <optional>
+#include <string_view>
+
+namespace mocap {
+
+enum class Axis : unsigned char { X = 0, Y = 1, Z = 2 };
+
+// The six orders, named as the rotation channels are listed: YXZ means channels
+// "Yrotation Xrotation Zrotation", composed intrinsically: R = Ry * Rx * Rz.
+enum class EulerOrder : unsigned char { XYZ, XZY, YXZ, YZX, ZXY, ZYX };
+
+inline constexpr EulerOrder kAllEulerOrders[] = {EulerOrder::XYZ, EulerOrder::XZY, EulerOrder::YXZ,
+                                                 EulerOrder::YZX, EulerOrder::ZXY, EulerOrder::ZYX};
+
+std::string_view to_string(EulerOrder order);
+// Accepts "YXZ", "yxz"; nullopt for anything else.
+std::optional<EulerOrder> parse_euler_order(std::string_view text);
+// The three axes in channel order.
+void axes_of(EulerOrder order, Axis out[3]);
+// The order whose axes are a, b, c (all distinct); nullopt otherwise.
+std::optional<EulerOrder> order_of(Axis a, Axis b, Axis c);
+
+// Rotation of `degrees` about one axis (right-handed).
+glm::mat3 axis_rotation(Axis axis, float degrees);
+// R = R(a0) * R(a1) * R(a2) for angles given in channel order.
+glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);
+
+}  // namespace mocap
