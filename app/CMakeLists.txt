@@ -2,6 +2,7 @@
 file(GLOB MOCAP_VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer_*.cpp)
 add_executable(mocap-viewer ${MOCAP_VIEWER_APP_SOURCES})
 target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_warnings)
+target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
 if(MOCAP_BUILD_VIEWER)
   target_link_libraries(mocap-viewer PRIVATE mocap_viewer)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)

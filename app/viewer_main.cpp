@@ -1,6 +1,61 @@
-// mocap-viewer entry point (placeholder until the command line lands).
+// mocap-viewer entry point: parses the command line and dispatches to one command.
+#include <CLI/CLI.hpp>
 #include <cstdio>
-int main() {
-  std::puts("mocap-viewer");
-  return 0;
+
+#include "app/viewer_options.h"
+
+using mocap::app::ViewerOptions;
+
+int main(int argc, char** argv) {
+  ViewerOptions o;
+  CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
+  cli.add_option("file", o.file, "a .bvh file to open");
+  cli.add_flag("--info", o.info, "print a summary of FILE and exit");
+  cli.add_option("--export-positions", o.export_positions,
+                 "write every joint's world position for every frame of FILE to a CSV");
+  cli.add_option("--export-angles", o.export_angles,
+                 "write the angle table of every frame of FILE to a CSV");
+  cli.add_option("--connect", o.connect, "live: connect to a sender at HOST:PORT")
+      ->expected(0, 1)
+      ->default_str("127.0.0.1:7001");
+  cli.add_flag("--udp", o.udp, "live: receive UDP datagrams on PORT instead of TCP");
+  cli.add_flag("--demo", o.demo, "start the built-in sender with the demo clip and connect to it");
+  cli.add_option("--record", o.record, "record every received frame to OUT.bvh");
+  cli.add_option("--duration", o.duration, "headless live runs: stop after S seconds");
+  cli.add_flag("--headless", o.headless, "render offscreen through OSMesa (no window)");
+  cli.add_option("--screenshot", o.screenshot, "render to OUT.png and exit");
+  cli.add_option_function<std::string>(
+         "--size",
+         [&](const std::string& s) {
+           if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 ||
+               o.height <= 0 || o.width > 16384 || o.height > 16384)
+             throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
+         },
+         "image or window size WxH (default 1280x720)");
+  cli.add_option("--frame", o.frame, "frame to show or start playback at");
+  cli.add_option("--camera", o.camera, "front|side|top|left-hand|right-hand|follow")
+      ->check(CLI::IsMember({"front", "side", "top", "left-hand", "right-hand", "follow"}));
+  cli.add_option("--overlay", o.overlay, "labels over the joints: sensor|id|name|none")
+      ->check(CLI::IsMember({"sensor", "id", "name", "none"}));
+  cli.add_option("--overlay-parts", o.overlay_parts, "which labels: all|body|hands")
+      ->check(CLI::IsMember({"all", "body", "hands"}));
+  cli.add_option("--panels", o.panels, "panels to show, comma-separated (or all, none)");
+  cli.add_option("--order", o.order, "rotation order of the live stream (default YXZ)")
+      ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, CLI::ignore_case));
+  cli.add_option("--variant", o.variant, "skeleton names of the live stream")
+      ->check(CLI::IsMember({"axis-neuron", "axis-studio"}));
+  cli.add_option("--select", o.select, "selected bone, by name or stream index");
+  cli.add_option("--units", o.units, "display units: cm|m")->check(CLI::IsMember({"cm", "m"}));
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  if (cli.count("--connect") && o.connect.empty()) o.connect = "127.0.0.1:7001";
+
+  if (o.info) return mocap::app::run_info(o);
+  if (!o.export_positions.empty()) return mocap::app::run_export_positions(o);
+  if (o.headless && o.screenshot.empty() && (!o.connect.empty() || o.demo))
+    return mocap::app::run_headless_record(o);
+  return mocap::app::run_viewer(o);
 }

@@ -1,0 +1,45 @@
+// mocap-viewer's command line: every user-visible setting, so that any screenshot or run
+// is reproducible from one command line. This is a contract scripts rely on.
+#pragma once
+#include <optional>
+#include <string>
+
+namespace mocap::app {
+
+struct ViewerOptions {
+  std::string file;  // FILE.bvh (positional), empty: none
+
+  // One-shot commands.
+  bool info = false;              // --info FILE: summary, exit
+  std::string export_positions;   // --export-positions OUT.csv FILE
+  std::string export_angles;      // --export-angles OUT.csv FILE: the angle table, every frame
+
+  // Live.
+  std::string connect;        // --connect HOST:PORT ("" = not live; default 127.0.0.1:7001)
+  bool udp = false;           // --udp: receive UDP datagrams on PORT instead of TCP
+  bool demo = false;          // --demo: in-process emulator with the demo clip
+  std::string record;         // --record OUT.bvh
+  double duration = 0.0;      // --duration S (headless live runs)
+
+  // Rendering and view.
+  bool headless = false;      // --headless: OSMesa, no window
+  std::string screenshot;     // --screenshot OUT.png
+  int width = 1280, height = 720;  // --size WxH
+  int frame = 0;              // --frame N (file playback start frame)
+  std::string camera = "front";    // --camera front|side|top|left-hand|right-hand|follow
+  std::string overlay = "none";    // --overlay sensor|id|name|none
+  std::string overlay_parts = "all";  // --overlay-parts all|body|hands
+  std::string panels = "";    // --panels LIST: comma list of connection,settings,bones,status,...
+  std::string order = "YXZ";  // --order: rotation order applied to the live stream
+  std::string variant = "axis-neuron";  // --variant axis-neuron|axis-studio
+  std::string select;         // --select BONE: selected bone (name or stream index)
+  std::string units = "cm";   // --units cm|m
+};
+
+// The dispatch targets, one file each (viewer_<command>.cpp).
+int run_info(const ViewerOptions& options);
+int run_export_positions(const ViewerOptions& options);
+int run_headless_record(const ViewerOptions& options);
+int run_viewer(const ViewerOptions& options);  // window or --headless --screenshot
+
+}  // namespace mocap::app

@@ -1,0 +1,77 @@
+// Incremental decoder of a Perception Neuron BVH stream (text or binary frames).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "stream/frame.h"
+
+namespace mocap {
+
+// What went wrong with a piece of the stream. Every kind is counted; the decoder
+// resynchronises on the next good frame and the last good frame stays current.
+enum class DecodeError : unsigned char {
+  Garbage,        // bytes that start neither a text nor a binary frame
+  NotANumber,     // a text value that is no number
+  NonFinite,      // NaN or Inf, text or binary
+  WrongCount,     // a frame whose value count is not an accepted one
+  LineTooLong,    // a text line over the bound with no terminator
+  BadHeader,      // binary: token1 found but token2, version or flags wrong
+  BadDataCount,   // binary: DataCount out of range
+  Truncated,      // a frame cut short (stream ended or a new frame began inside it)
+  kCount
+};
+inline constexpr std::size_t kDecodeErrorKinds = static_cast<std::size_t>(DecodeError::kCount);
+std::string_view to_string(DecodeError e);
+
+struct DecoderStats {
+  std::uint64_t frames = 0;   // good frames emitted
+  std::uint64_t bytes = 0;    // bytes fed
+  std::array<std::uint64_t, kDecodeErrorKinds> errors{};
+  WireFormat last_format = WireFormat::Unknown;
+  std::uint32_t last_value_count = 0;
+  std::uint64_t errors_total() const;
+};
+
+// Receives decoded frames; the Frame reference is valid only during the call.
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void on_frame(const Frame& frame) = 0;
+  // `offset` is the byte offset in the whole stream fed so far where the error was found.
+  virtual void on_error(DecodeError /*error*/, std::uint64_t /*offset*/) {}
+};
+
+class FrameDecoder {
+ public:
+  struct Options {
+    std::size_t max_line_bytes = 64 * 1024;
+    // 0: accept 180, 186, 354 and 360 values. Otherwise only this count (e.g. the
+    // values per frame of a loaded BVH header).
+    std::size_t expected_values = 0;
+  };
+
+  FrameDecoder();
+  explicit FrameDecoder(Options options);
+
+  // Feeds the next chunk of the byte stream (any size, 1 byte to megabytes). Calls the
+  // sink for every complete frame and every error, in stream order. No allocation after
+  // construction; memory is bounded by max_line_bytes.
+  void feed(std::span<const std::uint8_t> bytes, FrameSink& sink);
+  // The connection ended: a partial frame left in the buffer counts as Truncated.
+  void finish(FrameSink& sink);
+  // Forget any partial frame (a new connection); stats are kept.
+  void reset();
+
+  const DecoderStats& stats() const { return stats_; }
+  const Options& options() const { return options_; }
+
+ private:
+  // Implementation state is the wire module's business; see frame_decoder.cpp.
+  Options options_;
+  DecoderStats stats_;
+};
+
+}  // namespace mocap
