@@ -59,6 +59,8 @@ struct Clip {
   double frame_time = 0.0;  // seconds, as declared by "Frame Time:"
   std::size_t frame_count = 0;
   std::vector<float> values;  // frame_count * skeleton.values_per_frame, frame-major
+  // What a lenient read (BvhReadOptions::recover) had to forgive, one sentence each.
+  std::vector<std::string> warnings;
 
   std::span<const float> frame(std::size_t i) const {
     const std::size_t n = skeleton.values_per_frame;

@@ -4,7 +4,8 @@
 #   golden/  OSMesa screenshots against PNG baselines   -> label golden
 #   bench/   one program per benchmark, not timed tests (run by tests/run-benchmarks.sh)
 #   fuzz/    libFuzzer targets, clang with MOCAP_FUZZ=ON
-set(MOCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
+set(MOCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
+    "The shared recordings (data/bvh); a git worktree elsewhere can point here")
 add_library(mocap_test_support INTERFACE)
 target_include_directories(mocap_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mocap_test_support INTERFACE

@@ -1,0 +1,673 @@
+// The BVH reader: an iterative hierarchy parser (no recursion, so nesting depth cannot
+// overflow the stack) and a motion loop that hands each line to parse_motion_line, writing
+// straight into the clip's float array.
+#include "stream/bvh_reader.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "stream/motion_line.h"
+
+namespace mocap {
+
+BvhError::BvhError(std::string file_, std::size_t line_, std::size_t column_, std::string message_)
+    : std::runtime_error(line_ == 0 ? file_ + ": " + message_
+                                    : file_ + ":" + std::to_string(line_) + ":" +
+                                          std::to_string(column_) + ": " + message_),
+      file(std::move(file_)),
+      line(line_),
+      column(column_),
+      message(std::move(message_)) {}
+
+namespace {
+
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+bool iequals(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
+bool istarts_with(std::string_view s, std::string_view prefix) {
+  return s.size() >= prefix.size() && iequals(s.substr(0, prefix.size()), prefix);
+}
+
+// A token as it may appear in a message: quoted, control bytes escaped, long ones cut.
+std::string quote(std::string_view token) {
+  if (token.empty()) return "end of file";
+  constexpr std::size_t kMax = 40;
+  std::string s = "'";
+  for (std::size_t i = 0; i < token.size() && i < kMax; ++i) {
+    const unsigned char c = static_cast<unsigned char>(token[i]);
+    if (c < 0x20 || c >= 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      s += "\\x";
+      s += kHex[c >> 4];
+      s += kHex[c & 15];
+    } else {
+      s += static_cast<char>(c);
+    }
+  }
+  if (token.size() > kMax) s += "...";
+  return s + "'";
+}
+
+struct Token {
+  std::string_view text;  // empty at end of file
+  std::size_t offset = 0, line = 1, column = 1;
+  bool eof() const { return text.empty(); }
+};
+
+// Whitespace-separated tokens with line and column tracking.
+class Lexer {
+ public:
+  Lexer(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+
+  Token next() {
+    skip_space();
+    Token t;
+    t.offset = pos_;
+    t.line = line_;
+    t.column = pos_ - line_start_ + 1;
+    const std::size_t begin = pos_;
+    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    t.text = text_.substr(begin, pos_ - begin);
+    return t;
+  }
+  Token peek() {
+    const State saved = state();
+    Token t = next();
+    restore(saved);
+    return t;
+  }
+  // The rest of the current line (without its line end), consumed up to the line end.
+  std::string_view rest_of_line(std::size_t& column) {
+    const std::size_t begin = pos_;
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    column = begin - line_start_ + 1;
+    return text_.substr(begin, pos_ - begin);
+  }
+  // Moves past the end of the current line; false at end of file.
+  void skip_line() {
+    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+    if (pos_ < text_.size()) {
+      ++pos_;
+      ++line_;
+      line_start_ = pos_;
+    }
+  }
+
+  [[noreturn]] void fail(std::size_t line, std::size_t column, std::string message) const {
+    throw BvhError(std::string(file_), line, column, std::move(message));
+  }
+  [[noreturn]] void fail(const Token& t, std::string message) const {
+    fail(t.line, t.column, std::move(message));
+  }
+  // Column just after `t`.
+  std::size_t end_column(const Token& t) const { return t.column + t.text.size(); }
+
+  std::size_t pos() const { return pos_; }
+  std::size_t line() const { return line_; }
+  std::size_t line_start() const { return line_start_; }
+  std::string_view text() const { return text_; }
+  std::string_view file() const { return file_; }
+
+ private:
+  struct State {
+    std::size_t pos, line, line_start;
+  };
+  State state() const { return {pos_, line_, line_start_}; }
+  void restore(const State& s) {
+    pos_ = s.pos;
+    line_ = s.line;
+    line_start_ = s.line_start;
+  }
+  void skip_space() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) {
+      if (text_[pos_] == '\n') {
+        ++line_;
+        line_start_ = pos_ + 1;
+      }
+      ++pos_;
+    }
+  }
+
+  std::string_view text_, file_;
+  std::size_t pos_ = 0, line_ = 1, line_start_ = 0;
+};
+
+// One number token through the shared motion-line parser (same syntax as motion values).
+float parse_float_token(Lexer& lex, const Token& t, std::string_view what) {
+  if (t.eof()) lex.fail(t, "unexpected end of file: expected " + std::string(what));
+  float v = 0.0f;
+  const MotionLineResult r = parse_motion_line(t.text, std::span<float>(&v, 1));
+  if (r.status == MotionLineResult::Status::NonFinite)
+    lex.fail(t, std::string(what) + " " + quote(t.text) + " is not a finite float");
+  if (!r.ok() || r.count != 1)
+    lex.fail(t, "expected " + std::string(what) + ", found " + quote(t.text));
+  return v;
+}
+
+bool parse_whole_number(std::string_view s, std::uint64_t& out) {
+  if (s.empty() || s[0] < '0' || s[0] > '9') return false;
+  auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+  return ec == std::errc() && end == s.data() + s.size();
+}
+
+// A joint's bookkeeping while its block is open.
+struct OpenBlock {
+  int joint = -1;  // for an End Site: the parent joint
+  bool end_site = false;
+  bool has_offset = false;
+  bool has_channels = false;
+  bool has_children = false;
+  std::size_t end_site_index = 0;
+  Token open;  // the keyword that started the block, for "not closed" messages
+};
+
+std::string block_name(const Skeleton& s, const OpenBlock& b) {
+  const std::string& name = s.joints[static_cast<std::size_t>(b.joint)].name;
+  return b.end_site ? "End Site of joint '" + name + "'" : "joint '" + name + "'";
+}
+
+class Parser {
+ public:
+  Parser(std::string_view text, std::string_view file, const BvhReadOptions& options,
+         void (*release)(void*, std::size_t), void* release_context)
+      : lex_(text, file), options_(options), release_(release), release_context_(release_context) {}
+
+  Clip run() {
+    parse_hierarchy();
+    parse_motion();
+    return std::move(clip_);
+  }
+
+ private:
+  Skeleton& skeleton() { return clip_.skeleton; }
+
+  void parse_hierarchy() {
+    const Token first = lex_.next();
+    if (!iequals(first.text, "HIERARCHY"))
+      lex_.fail(first, "expected HIERARCHY, found " + quote(first.text));
+    while (true) {
+      const Token t = lex_.next();
+      if (iequals(t.text, "ROOT")) {
+        parse_root(t);
+      } else if (iequals(t.text, "MOTION")) {
+        if (skeleton().joints.empty()) lex_.fail(t, "HIERARCHY has no ROOT before MOTION");
+        motion_keyword_ = t;
+        return;
+      } else if (t.eof()) {
+        lex_.fail(t, skeleton().joints.empty() ? "unexpected end of file: expected ROOT"
+                                               : "unexpected end of file: expected ROOT or MOTION");
+      } else if (t.text == "}") {
+        lex_.fail(t, "unbalanced '}': no joint is open");
+      } else {
+        lex_.fail(t, std::string(skeleton().joints.empty() ? "expected ROOT"
+                                                           : "expected ROOT or MOTION") +
+                         ", found " + quote(t.text));
+      }
+    }
+  }
+
+  // Reads the name after ROOT/JOINT (the rest of the line, trimmed) and the opening brace,
+  // which may end that same line. Returns the new joint.
+  int open_joint(const Token& keyword, int parent) {
+    std::size_t column = 0;
+    std::string_view rest = lex_.rest_of_line(column);
+    std::size_t lead = 0;
+    while (lead < rest.size() && is_space(rest[lead])) ++lead;
+    rest.remove_prefix(lead);
+    column += lead;
+    while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+    bool brace = false;
+    if (!rest.empty() && rest.back() == '{') {
+      rest.remove_suffix(1);
+      while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+      brace = true;
+    }
+    const std::string kw(keyword.text);
+    if (rest.empty()) lex_.fail(keyword.line, column, "expected a joint name after " + kw);
+    if (rest.size() > kBvhMaxNameLength)
+      lex_.fail(keyword.line, column,
+                "joint name longer than " + std::to_string(kBvhMaxNameLength) + " bytes");
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+      const unsigned char c = static_cast<unsigned char>(rest[i]);
+      if ((c < 0x20 && c != '\t') || c == 0x7f)
+        lex_.fail(keyword.line, column + i,
+                  "control byte " + quote(rest.substr(i, 1)) + " in joint name");
+    }
+    if (!brace) {
+      const Token b = lex_.next();
+      if (b.text != "{")
+        lex_.fail(
+            b, "expected '{' after " + kw + " " + std::string(rest) + ", found " + quote(b.text));
+    }
+    Joint j;
+    j.name = std::string(rest);
+    j.parent = parent;
+    skeleton().joints.push_back(std::move(j));
+    return static_cast<int>(skeleton().joints.size()) - 1;
+  }
+
+  void parse_offset(glm::vec3& offset) {
+    for (int k = 0; k < 3; ++k) {
+      static constexpr const char* kWhat[] = {"OFFSET x", "OFFSET y", "OFFSET z"};
+      offset[k] = parse_float_token(lex_, lex_.next(), kWhat[k]);
+    }
+  }
+
+  void parse_channels(const Token& keyword, Joint& joint) {
+    const Token count_token = lex_.next();
+    std::uint64_t count = 0;
+    if (!parse_whole_number(count_token.text, count))
+      lex_.fail(count_token,
+                "expected a channel count after CHANNELS, found " + quote(count_token.text));
+    if (count > 6)
+      lex_.fail(count_token,
+                "CHANNELS count " + std::string(count_token.text) + " is out of range (0 to 6)");
+    joint.channels.clear();
+    for (std::uint64_t i = 0; i < count; ++i) {
+      const Token t = lex_.peek();
+      const std::optional<Channel> c = parse_channel(t.text);
+      if (!c) {
+        if (t.eof() || t.line != keyword.line)
+          lex_.fail(keyword.line, lex_.end_column(count_token) + 0,
+                    "CHANNELS " + std::to_string(count) + " lists only " + std::to_string(i) +
+                        " channel names");
+        lex_.fail(t, "unknown channel " + quote(t.text) +
+                         " (expected Xposition, Yposition, Zposition, Xrotation, Yrotation or "
+                         "Zrotation)");
+      }
+      lex_.next();
+      if (std::find(joint.channels.begin(), joint.channels.end(), *c) != joint.channels.end())
+        lex_.fail(t, "duplicate channel " + quote(t.text) + " in joint '" + joint.name + "'");
+      joint.channels.push_back(*c);
+    }
+    const Token extra = lex_.peek();
+    if (!extra.eof() && extra.line == keyword.line && parse_channel(extra.text))
+      lex_.fail(extra, "more channel names than CHANNELS " + std::to_string(count) + " declares");
+    joint.first_value = skeleton().values_per_frame;
+    skeleton().values_per_frame += joint.channels.size();
+  }
+
+  void parse_root(const Token& root_keyword) {
+    std::vector<OpenBlock> open;
+    OpenBlock root;
+    root.joint = open_joint(root_keyword, -1);
+    root.open = root_keyword;
+    open.push_back(root);
+    while (!open.empty()) {
+      OpenBlock& top = open.back();
+      const Token t = lex_.next();
+      if (t.eof())
+        lex_.fail(t, "unexpected end of file: " + block_name(skeleton(), top) + " (line " +
+                         std::to_string(top.open.line) + ") is not closed (missing '}')");
+      if (t.text == "}") {
+        if (!top.has_offset) lex_.fail(t, block_name(skeleton(), top) + " has no OFFSET");
+        if (!top.end_site && !top.has_channels)
+          lex_.fail(t, block_name(skeleton(), top) + " has no CHANNELS");
+        open.pop_back();
+        continue;
+      }
+      const bool is_offset = iequals(t.text, "OFFSET");
+      if (top.end_site) {
+        if (!is_offset || top.has_offset)
+          lex_.fail(t, "expected " + std::string(top.has_offset ? "'}'" : "OFFSET") +
+                           " in the End Site of joint '" +
+                           skeleton().joints[static_cast<std::size_t>(top.joint)].name +
+                           "', found " + quote(t.text));
+        parse_offset(skeleton().end_sites[top.end_site_index].offset);
+        top.has_offset = true;
+        continue;
+      }
+      Joint& joint = skeleton().joints[static_cast<std::size_t>(top.joint)];
+      if (is_offset || iequals(t.text, "CHANNELS")) {
+        if (top.has_children)
+          lex_.fail(t, std::string(t.text) + " of joint '" + joint.name +
+                           "' after its first child (it must come before JOINT and End Site)");
+        bool& seen = is_offset ? top.has_offset : top.has_channels;
+        if (seen) lex_.fail(t, "second " + std::string(t.text) + " in joint '" + joint.name + "'");
+        seen = true;
+        if (is_offset) {
+          parse_offset(joint.offset);
+        } else {
+          parse_channels(t, joint);
+        }
+        continue;
+      }
+      const bool is_joint = iequals(t.text, "JOINT");
+      const bool is_end = iequals(t.text, "End");
+      if (is_joint || is_end) {
+        if (!top.has_offset)
+          lex_.fail(t, "joint '" + joint.name + "' has no OFFSET before " + std::string(t.text));
+        if (!top.has_channels)
+          lex_.fail(t, "joint '" + joint.name + "' has no CHANNELS before " + std::string(t.text));
+        if (open.size() >= kBvhMaxDepth)
+          lex_.fail(t, "nesting deeper than " + std::to_string(kBvhMaxDepth) + " levels");
+        top.has_children = true;
+        OpenBlock child;
+        child.open = t;
+        if (is_joint) {
+          child.joint = open_joint(t, top.joint);
+        } else {
+          const Token site = lex_.next();
+          if (!iequals(site.text, "Site"))
+            lex_.fail(site, "expected 'Site' after End, found " + quote(site.text));
+          const Token b = lex_.next();
+          if (b.text != "{") lex_.fail(b, "expected '{' after End Site, found " + quote(b.text));
+          child.joint = top.joint;
+          child.end_site = true;
+          child.end_site_index = skeleton().end_sites.size();
+          skeleton().end_sites.push_back({top.joint, glm::vec3(0.0f)});
+        }
+        open.push_back(child);  // invalidates `top` and `joint`
+        continue;
+      }
+      if (iequals(t.text, "ROOT") || iequals(t.text, "MOTION"))
+        lex_.fail(t, "unexpected " + std::string(t.text) + ": " + block_name(skeleton(), top) +
+                         " (line " + std::to_string(top.open.line) +
+                         ") is not closed (missing '}')");
+      lex_.fail(t, "expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint '" + joint.name +
+                       "', found " + quote(t.text));
+    }
+  }
+
+  // "Frames:" and "Time:" may be glued to their value ("Frames:12").
+  Token keyword_value(const Token& keyword, std::string_view word, const char* what) {
+    if (keyword.text.size() > word.size()) {
+      Token v = keyword;
+      v.text.remove_prefix(word.size());
+      v.offset += word.size();
+      v.column += word.size();
+      return v;
+    }
+    const Token v = lex_.next();
+    if (v.eof()) lex_.fail(v, std::string("unexpected end of file: expected ") + what);
+    return v;
+  }
+
+  void parse_motion() {
+    const Token frames_kw = lex_.next();
+    if (!istarts_with(frames_kw.text, "Frames:"))
+      lex_.fail(frames_kw, "expected 'Frames:' after MOTION, found " + quote(frames_kw.text));
+    const Token frames_value = keyword_value(frames_kw, "Frames:", "the frame count");
+    std::uint64_t declared = 0;
+    if (!parse_whole_number(frames_value.text, declared))
+      lex_.fail(frames_value, "expected a whole number of frames after 'Frames:', found " +
+                                  quote(frames_value.text));
+
+    const Token frame_kw = lex_.next();
+    if (!iequals(frame_kw.text, "Frame"))
+      lex_.fail(frame_kw, "expected 'Frame Time:', found " + quote(frame_kw.text));
+    const Token time_kw = lex_.next();
+    if (!istarts_with(time_kw.text, "Time:"))
+      lex_.fail(time_kw, "expected 'Frame Time:', found 'Frame' then " + quote(time_kw.text));
+    const Token time_value = keyword_value(time_kw, "Time:", "the frame time");
+    double frame_time = 0.0;
+    {
+      const char* b = time_value.text.data();
+      const char* e = b + time_value.text.size();
+      auto [stop, ec] = std::from_chars(b, e, frame_time);
+      if (ec != std::errc() || stop != e)
+        lex_.fail(time_value, "expected a number of seconds after 'Frame Time:', found " +
+                                  quote(time_value.text));
+      if (!std::isfinite(frame_time) || frame_time < 0.0)
+        lex_.fail(time_value,
+                  "frame time " + quote(time_value.text) + " is not a finite number >= 0");
+    }
+    clip_.frame_time = frame_time;
+
+    // The rest of the Frame Time line must be empty; motion starts on the next line.
+    std::size_t rest_column = 0;
+    std::string_view rest = lex_.rest_of_line(rest_column);
+    for (std::size_t i = 0; i < rest.size(); ++i)
+      if (!is_space(rest[i]))
+        lex_.fail(lex_.line(), rest_column + i,
+                  "unexpected " + quote(rest.substr(i)) +
+                      " after the frame time (frames start on the next line)");
+    lex_.skip_line();
+
+    const std::size_t n = skeleton().values_per_frame;
+    if (n == 0) lex_.fail(motion_keyword_, "the hierarchy declares no channels");
+    read_frames(declared, frames_value);
+  }
+
+  void read_frames(std::uint64_t declared, const Token& frames_value) {
+    const std::string_view text = lex_.text();
+    const std::size_t n = skeleton().values_per_frame;
+    const std::size_t start = lex_.pos();
+    const std::size_t remaining = text.size() - start;
+    // A frame takes at least 2n bytes: n one-digit values, n-1 separators, a line end
+    // (which the last line may lack). So the declared count is checked against the bytes
+    // before anything is reserved from it.
+    const std::uint64_t room = (static_cast<std::uint64_t>(remaining) + 1) / (2 * n);
+    std::uint64_t reserve = declared;
+    if (declared > room) {
+      if (!options_.recover)
+        lex_.fail(frames_value, "Frames: " + std::string(frames_value.text) +
+                                    " declares more frames than the remaining " +
+                                    std::to_string(remaining) + " bytes can hold (at most " +
+                                    std::to_string(room) + " frames of " + std::to_string(n) +
+                                    " values)");
+      reserve = room;
+    }
+    std::vector<float>& values = clip_.values;
+    values.resize(static_cast<std::size_t>(reserve) * n);
+    std::size_t capacity = static_cast<std::size_t>(reserve);
+
+    constexpr std::size_t kCheckEvery = std::size_t{1} << 20;  // bytes between progress calls
+    std::size_t next_check = start + kCheckEvery;
+    std::size_t frame = 0;
+    std::size_t line = lex_.line();
+    std::size_t p = start;
+    const char* const base = text.data();
+    while (p < text.size()) {
+      const char* nl = static_cast<const char*>(std::memchr(base + p, '\n', text.size() - p));
+      const std::size_t line_end = nl ? static_cast<std::size_t>(nl - base) : text.size();
+      const std::string_view line_text(base + p, line_end - p);
+      const bool last_unterminated = nl == nullptr;
+      if (frame == capacity) {
+        // Past the declared count: only blank lines may follow, unless recovering.
+        const MotionLineResult blank = parse_motion_line(line_text, {});
+        if (!blank.ok()) {
+          if (!options_.recover)
+            lex_.fail(
+                line, blank.error_column + 1,
+                "more frames than the " + std::to_string(declared) + " declared by 'Frames:'");
+          const std::size_t room_left = (text.size() - p + 1) / (2 * n);
+          capacity += std::max<std::size_t>(1, std::min(capacity, room_left));
+          values.resize(capacity * n);
+        }
+      }
+      if (frame < capacity) {
+        const std::span<float> out(values.data() + frame * n, n);
+        const MotionLineResult r = parse_motion_line(line_text, out);
+        if (!r.ok()) {
+          if (options_.recover && last_unterminated) {
+            clip_.warnings.push_back("dropped a partial last line " + std::to_string(line) +
+                                     " (the file ends inside a value)");
+            break;
+          }
+          fail_value(line, line_text, r, frame);
+        }
+        if (r.count == n) {
+          if (options_.recover && last_unterminated && frame >= declared) {
+            clip_.warnings.push_back("dropped the unterminated last line " + std::to_string(line) +
+                                     ": it lies beyond the declared frame count and may be cut");
+            break;
+          }
+          ++frame;
+        } else if (r.count != 0) {
+          if (options_.recover && last_unterminated) {
+            clip_.warnings.push_back("dropped a partial last line " + std::to_string(line) + " (" +
+                                     std::to_string(r.count) + " of " + std::to_string(n) +
+                                     " values)");
+            break;
+          }
+          std::size_t used = line_text.size();
+          while (used > 0 && is_motion_separator(line_text[used - 1])) --used;
+          lex_.fail(line, used + 1,
+                    "frame " + std::to_string(frame + 1) + " has " + std::to_string(r.count) +
+                        " values, expected " + std::to_string(n) + " (a frame is one line)");
+        }
+      }
+      p = nl ? line_end + 1 : text.size();
+      ++line;
+      if (p >= next_check) {
+        next_check = p + kCheckEvery;
+        if (options_.progress &&
+            !options_.progress(static_cast<double>(p) / static_cast<double>(text.size())))
+          lex_.fail(line, 1, "cancelled");
+        if (release_) release_(release_context_, p);
+      }
+    }
+    if (frame < declared) {
+      const std::string what = "the file ends after " + std::to_string(frame) + " of " +
+                               std::to_string(declared) + " declared frames";
+      if (!options_.recover) fail_at_end(what);
+      clip_.warnings.push_back(what);
+    } else if (frame > declared) {
+      clip_.warnings.push_back("kept " + std::to_string(frame - declared) + " frames beyond the " +
+                               std::to_string(declared) + " declared by 'Frames:'");
+    }
+    values.resize(frame * n);  // keeps the capacity: no reallocation, no copy
+    clip_.frame_count = frame;
+    if (options_.progress) options_.progress(1.0);
+  }
+
+  // An error at the end of the text (only on the error path: counting lines is O(size)).
+  [[noreturn]] void fail_at_end(const std::string& message) {
+    const std::string_view text = lex_.text();
+    const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    const std::size_t last_nl = text.rfind('\n');
+    const std::size_t column =
+        last_nl == std::string_view::npos ? text.size() + 1 : text.size() - last_nl;
+    lex_.fail(lines + 1, column, message);
+  }
+
+  [[noreturn]] void fail_value(std::size_t line, std::string_view line_text,
+                               const MotionLineResult& r, std::size_t frame) {
+    const std::size_t col = r.error_column;
+    std::size_t stop = col;
+    while (stop < line_text.size() && !is_motion_separator(line_text[stop])) ++stop;
+    const std::string token = quote(line_text.substr(col, stop - col));
+    const std::string where = "frame " + std::to_string(frame + 1) + ": ";
+    switch (r.status) {
+      case MotionLineResult::Status::TooMany:
+        lex_.fail(line, col + 1,
+                  where + "more than " + std::to_string(skeleton().values_per_frame) +
+                      " values (a frame is one line)");
+      case MotionLineResult::Status::NonFinite:
+        lex_.fail(line, col + 1, where + "value " + token + " is not a finite float");
+      default:
+        lex_.fail(line, col + 1, where + "expected a number, found " + token);
+    }
+  }
+
+  Lexer lex_;
+  const BvhReadOptions& options_;
+  void (*release_)(void*, std::size_t);
+  void* release_context_;
+  Clip clip_;
+  Token motion_keyword_;
+};
+
+// A read-only private mapping of a whole file, released page by page as parsing advances.
+class MappedFile {
+ public:
+  MappedFile(const std::filesystem::path& path) : name_(path.string()) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) fail("cannot open: " + std::string(std::strerror(errno)));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) fail("cannot stat: " + std::string(std::strerror(errno)));
+    if (S_ISDIR(st.st_mode)) fail("is a directory");
+    if (S_ISREG(st.st_mode)) {
+      size_ = static_cast<std::size_t>(st.st_size);
+      if (size_ == 0) return;
+      void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+      if (m != MAP_FAILED) {
+        data_ = static_cast<const char*>(m);
+        ::madvise(m, size_, MADV_SEQUENTIAL);
+        return;
+      }
+    }
+    // Not mappable (a pipe, a special file): read it once into memory.
+    char buffer[1 << 16];
+    while (true) {
+      const ssize_t got = ::read(fd_, buffer, sizeof buffer);
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) fail("cannot read: " + std::string(std::strerror(errno)));
+      if (got == 0) break;
+      fallback_.append(buffer, static_cast<std::size_t>(got));
+    }
+    size_ = fallback_.size();
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view text() const {
+    return data_ ? std::string_view(data_, size_) : std::string_view(fallback_);
+  }
+  // Drops the pages before `offset` from memory; they are not read again.
+  static void release(void* self_ptr, std::size_t offset) {
+    auto* self = static_cast<MappedFile*>(self_ptr);
+    if (!self->data_) return;
+    const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    const std::size_t end = offset / page * page;
+    if (end > self->released_) {
+      ::madvise(const_cast<char*>(self->data_) + self->released_, end - self->released_,
+                MADV_DONTNEED);
+      self->released_ = end;
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(std::string message) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw BvhError(name_, 0, 0, std::move(message));
+  }
+
+  std::string name_;
+  int fd_ = -1;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t released_ = 0;
+  std::string fallback_;
+};
+
+}  // namespace
+
+Clip read_bvh(std::string_view text, std::string_view file_name, const BvhReadOptions& options) {
+  return Parser(text, file_name, options, nullptr, nullptr).run();
+}
+
+Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options) {
+  MappedFile file(path);
+  const std::string name = path.string();
+  return Parser(file.text(), name, options, &MappedFile::release, &file).run();
+}
+
+}  // namespace mocap
