@@ -165,10 +165,13 @@ float parse_float_token(Lexer& lex, const Token& t, std::string_view what) {
   return v;
 }
 
-bool parse_whole_number(std::string_view s, std::uint64_t& out) {
-  if (s.empty() || s[0] < '0' || s[0] > '9') return false;
+enum class WholeNumber { Ok, NotANumber, TooLarge };
+
+WholeNumber parse_whole_number(std::string_view s, std::uint64_t& out) {
+  if (s.empty() || s[0] < '0' || s[0] > '9') return WholeNumber::NotANumber;
   auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size();
+  if (end != s.data() + s.size()) return WholeNumber::NotANumber;
+  return ec == std::errc() ? WholeNumber::Ok : WholeNumber::TooLarge;
 }
 
 // A joint's bookkeeping while its block is open.
@@ -277,10 +280,11 @@ class Parser {
   void parse_channels(const Token& keyword, Joint& joint) {
     const Token count_token = lex_.next();
     std::uint64_t count = 0;
-    if (!parse_whole_number(count_token.text, count))
+    const WholeNumber parsed = parse_whole_number(count_token.text, count);
+    if (parsed == WholeNumber::NotANumber)
       lex_.fail(count_token,
                 "expected a channel count after CHANNELS, found " + quote(count_token.text));
-    if (count > 6)
+    if (parsed == WholeNumber::TooLarge || count > 6)
       lex_.fail(count_token,
                 "CHANNELS count " + std::string(count_token.text) + " is out of range (0 to 6)");
     joint.channels.clear();
@@ -410,9 +414,12 @@ class Parser {
       lex_.fail(frames_kw, "expected 'Frames:' after MOTION, found " + quote(frames_kw.text));
     const Token frames_value = keyword_value(frames_kw, "Frames:", "the frame count");
     std::uint64_t declared = 0;
-    if (!parse_whole_number(frames_value.text, declared))
+    const WholeNumber parsed = parse_whole_number(frames_value.text, declared);
+    if (parsed == WholeNumber::NotANumber)
       lex_.fail(frames_value, "expected a whole number of frames after 'Frames:', found " +
                                   quote(frames_value.text));
+    if (parsed == WholeNumber::TooLarge)
+      lex_.fail(frames_value, "frame count " + quote(frames_value.text) + " is absurdly large");
 
     const Token frame_kw = lex_.next();
     if (!iequals(frame_kw.text, "Frame"))
@@ -459,16 +466,10 @@ class Parser {
     // (which the last line may lack). So the declared count is checked against the bytes
     // before anything is reserved from it.
     const std::uint64_t room = (static_cast<std::uint64_t>(remaining) + 1) / (2 * n);
-    std::uint64_t reserve = declared;
-    if (declared > room) {
-      if (!options_.recover)
-        lex_.fail(frames_value, "Frames: " + std::string(frames_value.text) +
-                                    " declares more frames than the remaining " +
-                                    std::to_string(remaining) + " bytes can hold (at most " +
-                                    std::to_string(room) + " frames of " + std::to_string(n) +
-                                    " values)");
-      reserve = room;
-    }
+    // Beyond that, reserve only what the bytes can hold; a specific error inside the
+    // motion, if any, is reported first, and the count itself at the end.
+    const bool absurd = declared > room;
+    const std::uint64_t reserve = absurd ? room : declared;
     std::vector<float>& values = clip_.values;
     values.resize(static_cast<std::size_t>(reserve) * n);
     std::size_t capacity = static_cast<std::size_t>(reserve);
@@ -485,10 +486,11 @@ class Parser {
       const std::string_view line_text(base + p, line_end - p);
       const bool last_unterminated = nl == nullptr;
       if (frame == capacity) {
-        // Past the declared count: only blank lines may follow, unless recovering.
+        // Past the declared count only blank lines may follow, unless recovering; below it
+        // the reservation was capped by the bytes (an absurd count), so grow.
         const MotionLineResult blank = parse_motion_line(line_text, {});
         if (!blank.ok()) {
-          if (!options_.recover)
+          if (!options_.recover && frame >= declared)
             lex_.fail(
                 line, blank.error_column + 1,
                 "more frames than the " + std::to_string(declared) + " declared by 'Frames:'");
@@ -538,6 +540,13 @@ class Parser {
           lex_.fail(line, 1, "cancelled");
         if (release_) release_(release_context_, p);
       }
+    }
+    if (frame < declared && absurd && !options_.recover) {
+      lex_.fail(frames_value, "Frames: " + std::string(frames_value.text) +
+                                  " declares more frames than the remaining " +
+                                  std::to_string(remaining) + " bytes can hold (at most " +
+                                  std::to_string(room) + " frames of " + std::to_string(n) +
+                                  " values)");
     }
     if (frame < declared) {
       const std::string what = "the file ends after " + std::to_string(frame) + " of " +
