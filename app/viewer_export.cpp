@@ -1,11 +1,54 @@
-// Placeholder for mocap-viewer's run_export_positions (to be written).
+// mocap-viewer --export-positions / --export-angles OUT.csv FILE.bvh: the CSV tables of
+// stream/csv_export.h for every frame of a file.
 #include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "app/viewer_options.h"
+#include "stream/bvh_reader.h"
+#include "stream/csv_export.h"
 
 namespace mocap::app {
-int run_export_positions(const ViewerOptions&) {
-  std::fputs("mocap-viewer: run_export_positions is not implemented yet\n", stderr);
-  return 2;
+namespace {
+
+using Writer = void (*)(const Clip&, std::ostream&);
+
+int export_csv(const ViewerOptions& options, const std::string& out_path, const char* flag,
+               Writer write) {
+  if (options.file.empty()) {
+    std::fprintf(stderr, "mocap-viewer: %s needs a FILE.bvh\n", flag);
+    return 2;
+  }
+  Clip clip;
+  try {
+    clip = read_bvh_file(options.file);
+  } catch (const BvhError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  }
+  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    std::fprintf(stderr, "%s: cannot open for writing\n", out_path.c_str());
+    return 1;
+  }
+  write(clip, out);
+  out.flush();
+  if (!out) {
+    std::fprintf(stderr, "%s: write failed\n", out_path.c_str());
+    return 1;
+  }
+  std::printf("wrote %zu frames to %s\n", clip.frame_count, out_path.c_str());
+  return 0;
 }
+
+}  // namespace
+
+int run_export_positions(const ViewerOptions& options) {
+  return export_csv(options, options.export_positions, "--export-positions", &write_positions_csv);
+}
+
+int run_export_angles(const ViewerOptions& options) {
+  return export_csv(options, options.export_angles, "--export-angles", &write_angles_csv);
+}
+
 }  // namespace mocap::app

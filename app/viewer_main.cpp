@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
 
   if (o.info) return mocap::app::run_info(o);
   if (!o.export_positions.empty()) return mocap::app::run_export_positions(o);
+  if (!o.export_angles.empty()) return mocap::app::run_export_angles(o);
   if (o.headless && o.screenshot.empty() && (!o.connect.empty() || o.demo))
     return mocap::app::run_headless_record(o);
   return mocap::app::run_viewer(o);

@@ -39,6 +39,7 @@ struct ViewerOptions {
 // The dispatch targets, one file each (viewer_<command>.cpp).
 int run_info(const ViewerOptions& options);
 int run_export_positions(const ViewerOptions& options);
+int run_export_angles(const ViewerOptions& options);
 int run_headless_record(const ViewerOptions& options);
 int run_viewer(const ViewerOptions& options);  // window or --headless --screenshot
 
