@@ -78,7 +78,10 @@ struct Token {
 // Whitespace-separated tokens with line and column tracking.
 class Lexer {
  public:
-  Lexer(std::string_view text, std::string_view file) : text_(text), file_(file) {}
+  Lexer(std::string_view text, std::string_view file) : text_(text), file_(file) {
+    // A UTF-8 byte order mark (some Windows editors add one) is not part of the text.
+    if (text_.starts_with("\xEF\xBB\xBF")) pos_ = line_start_ = 3;
+  }
 
   Token next() {
     skip_space();
@@ -160,7 +163,8 @@ float parse_float_token(Lexer& lex, const Token& t, std::string_view what) {
   const MotionLineResult r = parse_motion_line(t.text, std::span<float>(&v, 1));
   if (r.status == MotionLineResult::Status::NonFinite)
     lex.fail(t, std::string(what) + " " + quote(t.text) + " is not a finite float");
-  if (!r.ok() || r.count != 1)
+  // The motion parser takes NUL as a separator; inside a header token it is junk.
+  if (!r.ok() || r.count != 1 || t.text.find('\0') != std::string_view::npos)
     lex.fail(t, "expected " + std::string(what) + ", found " + quote(t.text));
   return v;
 }

@@ -301,6 +301,11 @@ TEST_CASE("syntax variants real writers produce") {
     const std::string none = build({replace(17, "Frames: 0"), erase(19), erase(20)});
     CHECK(read_bvh(none).frame_count == 0);
   }
+  SUBCASE("a UTF-8 byte order mark") {
+    CHECK(read_bvh("\xEF\xBB\xBF" + build({})).frame_count == 2);
+    CHECK_THROWS_WITH_AS(read_bvh("\xEF\xBB\xBFHIERARCHY\nROOT\n", "bom.bvh"),
+                         "bom.bvh:2:5: expected a joint name after ROOT", BvhError);
+  }
   SUBCASE("denormal and tiny values are numbers, not errors") {
     const Clip clip = read_bvh(build({replace(19, "1e-50 1e-40 3 4 5 6 7 8 9")}));
     CHECK(clip.values[0] == 0.0f);
