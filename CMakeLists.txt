@@ -24,6 +24,13 @@ if(MOCAP_SANITIZE)
   add_link_options(-fsanitize=${MOCAP_SANITIZE})
 endif()
 
+if(MOCAP_FUZZ)
+  # libFuzzer needs coverage feedback from the library code too, not only from the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/third_party)
 add_subdirectory(third_party)
 add_subdirectory(shaders)
