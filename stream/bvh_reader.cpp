@@ -178,6 +178,22 @@ WholeNumber parse_whole_number(std::string_view s, std::uint64_t& out) {
   return ec == std::errc() ? WholeNumber::Ok : WholeNumber::TooLarge;
 }
 
+// Asks for transparent huge pages on a large, not yet touched float array: first-touch
+// page faults are then 512 times fewer, which matters when a clip is hundreds of MB.
+void prefer_huge_pages(std::vector<float>& values) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  const std::size_t bytes = values.capacity() * sizeof(float);
+  if (bytes < 4 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(values.data());
+  const std::uintptr_t first = (begin + kHuge - 1) / kHuge * kHuge;
+  const std::uintptr_t last = (begin + bytes) / kHuge * kHuge;
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)values;
+#endif
+}
+
 // A joint's bookkeeping while its block is open.
 struct OpenBlock {
   int joint = -1;  // for an End Site: the parent joint
@@ -297,7 +313,7 @@ class Parser {
       const std::optional<Channel> c = parse_channel(t.text);
       if (!c) {
         if (t.eof() || t.line != keyword.line)
-          lex_.fail(keyword.line, lex_.end_column(count_token) + 0,
+          lex_.fail(keyword.line, lex_.end_column(count_token),
                     "CHANNELS " + std::to_string(count) + " lists only " + std::to_string(i) +
                         " channel names");
         lex_.fail(t, "unknown channel " + quote(t.text) +
@@ -473,9 +489,24 @@ class Parser {
     // Beyond that, reserve only what the bytes can hold; a specific error inside the
     // motion, if any, is reported first, and the count itself at the end.
     const bool absurd = declared > room;
-    const std::uint64_t reserve = absurd ? room : declared;
+    std::uint64_t reserve = absurd ? room : declared;
+    if (options_.recover) {
+      // A recording's count may be stale: estimate the frames from the first line's length.
+      const void* first_nl = std::memchr(text.data() + start, '\n', remaining);
+      const std::size_t first_line =
+          first_nl ? static_cast<std::size_t>(static_cast<const char*>(first_nl) - text.data()) -
+                         start + 1
+                   : remaining;
+      if (first_line > 0) {
+        const std::uint64_t estimate = remaining / first_line + remaining / (first_line * 8) + 16;
+        reserve = std::min<std::uint64_t>(room, std::max(reserve, estimate));
+      }
+    }
+    // Reserved, not filled: pages are touched only as frames are written, so an
+    // over-estimate costs address space, not memory.
     std::vector<float>& values = clip_.values;
-    values.resize(static_cast<std::size_t>(reserve) * n);
+    values.reserve(static_cast<std::size_t>(reserve) * n);
+    prefer_huge_pages(values);
     std::size_t capacity = static_cast<std::size_t>(reserve);
 
     constexpr std::size_t kCheckEvery = std::size_t{1} << 20;  // bytes between progress calls
@@ -498,12 +529,20 @@ class Parser {
             lex_.fail(
                 line, blank.error_column + 1,
                 "more frames than the " + std::to_string(declared) + " declared by 'Frames:'");
-          const std::size_t room_left = (text.size() - p + 1) / (2 * n);
-          capacity += std::max<std::size_t>(1, std::min(capacity, room_left));
-          values.resize(capacity * n);
+          // Grow once by the frames the rest of the text likely holds (at the average
+          // line length so far), never past what its bytes can hold.
+          const std::size_t left = text.size() - p;
+          const std::size_t room_left = (left + 1) / (2 * n);
+          const std::size_t average =
+              frame > 0 ? std::max<std::size_t>(1, (p - start) / frame) : 2 * n;
+          const std::size_t likely = left / average + left / (average * 8) + 16;
+          capacity += std::max<std::size_t>(1, std::min(likely, room_left));
+          values.reserve(capacity * n);
+          prefer_huge_pages(values);
         }
       }
       if (frame < capacity) {
+        values.resize((frame + 1) * n);  // within the capacity: no reallocation
         const std::span<float> out(values.data() + frame * n, n);
         const MotionLineResult r = parse_motion_line(line_text, out);
         if (!r.ok()) {
@@ -561,7 +600,7 @@ class Parser {
       clip_.warnings.push_back("kept " + std::to_string(frame - declared) + " frames beyond the " +
                                std::to_string(declared) + " declared by 'Frames:'");
     }
-    values.resize(frame * n);  // keeps the capacity: no reallocation, no copy
+    values.resize(frame * n);  // drops a slot left by a blank or dropped last line
     clip_.frame_count = frame;
     if (options_.progress) options_.progress(1.0);
   }

@@ -1,6 +1,7 @@
 // The shared motion-value parser: std::from_chars, which g++ 12 makes both exact and fast.
 #include "stream/motion_line.h"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 
@@ -8,6 +9,17 @@ namespace mocap {
 namespace {
 
 using Status = MotionLineResult::Status;
+
+// is_motion_separator as a table: one load instead of seven compares on the hot path.
+constexpr std::array<bool, 256> kSeparator = [] {
+  std::array<bool, 256> t{};
+  for (int c = 0; c < 256; ++c)
+    t[static_cast<std::size_t>(c)] = is_motion_separator(static_cast<char>(c));
+  return t;
+}();
+inline bool separator(char c) {
+  return kSeparator[static_cast<unsigned char>(c)];
+}
 
 // Parses one token at p; on success stores the value and returns where it ends.
 Status parse_token(const char* p, const char* end, float& v, const char*& next) {
@@ -23,7 +35,7 @@ Status parse_token(const char* p, const char* end, float& v, const char*& next) 
   } else if (ec != std::errc()) {
     return Status::NotANumber;
   }
-  if (stop != end && !is_motion_separator(*stop)) return Status::NotANumber;
+  if (stop != end && !separator(*stop)) return Status::NotANumber;
   if (!std::isfinite(v)) return Status::NonFinite;
   next = stop;
   return Status::Ok;
@@ -36,7 +48,7 @@ MotionLineResult parse_motion_line(std::string_view line, std::span<float> out) 
   const char* p = line.data();
   const char* const end = p + line.size();
   while (true) {
-    while (p != end && is_motion_separator(*p)) ++p;
+    while (p != end && separator(*p)) ++p;
     if (p == end) return r;
     float v;
     const char* next = p;

@@ -16,7 +16,7 @@ struct MotionLineResult {
 };
 
 // Separators: space, tab, CR, LF, NUL (one emulator glues NUL bytes to its values).
-inline bool is_motion_separator(char c) {
+constexpr bool is_motion_separator(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\0' || c == '\v' || c == '\f';
 }
 

@@ -6,12 +6,14 @@
 // VmHWM (peak resident set, which counts the file's mapped pages as well as the heap)
 // before and after read_bvh_file, growth divided by frames * values * sizeof(float).
 //
+// Times are CPU time of the reading thread, best of 3.
+//
 // Usage: bench_bvh_reader [FRAMES]  (default 100000; the file goes to the temp dir)
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -27,7 +29,6 @@
 #include "stream/neuron_skeleton.h"
 
 using namespace mocap;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -92,13 +93,21 @@ std::size_t baseline_parse(std::string_view motion, std::vector<float>& out) {
   return static_cast<std::size_t>(dst - out.data());
 }
 
+// Best of `runs` in CPU seconds of this thread (user + system, so page faults count):
+// other processes on a shared machine then do not skew the ratio the way wall time would.
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 template <class F>
 double best_seconds(int runs, F&& f) {
   double best = 1e30;
   for (int r = 0; r < runs; ++r) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();
     f();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    best = std::min(best, thread_cpu_seconds() - t0);
   }
   return best;
 }

@@ -198,11 +198,12 @@ TEST_CASE("huge bad inputs made at run time: 10 000 levels, 100 MB single lines"
       if (b.bytes) write_repeated(out, b.piece, b.bytes);
     }
     const std::size_t size = std::filesystem::file_size(path);
-    // Memory: at most the file's own pages (it is mapped) plus a little.
-    const Outcome o = check_rejected(path, 2.0, static_cast<long>(size / 1024) + 16 * 1024);
+    // Memory: at most the file's own pages (it is mapped; AddressSanitizer adds an eighth
+    // for their shadow) plus a little.
+    const Outcome o = check_rejected(path, 2.0, static_cast<long>(size / 1024 * 5 / 4) + 16 * 1024);
     CHECK(o.what.find(b.message) != std::string::npos);
-    MESSAGE(std::string(b.name) << " (" << size / 1024 << " kB): " << o.seconds * 1e3 << " ms, peak RSS +"
-                   << o.peak_growth_kb << " kB");
+    MESSAGE(std::string(b.name) << " (" << size / 1024 << " kB): " << o.seconds * 1e3
+                                << " ms, peak RSS +" << o.peak_growth_kb << " kB");
     std::filesystem::remove(path);
   }
 }
