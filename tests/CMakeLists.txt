@@ -37,6 +37,24 @@ if(MOCAP_BUILD_TESTS)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer)
   endif()
 
+  # Command-line contract of the one-shot file commands (exit codes and output format).
+  set(good ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
+  set(bad ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_bvh/root-name-missing.bvh)
+  set(viewer $<TARGET_FILE:mocap-viewer>)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/output)
+  add_test(NAME "cli: --info" COMMAND sh -c "\"$0\" --info \"$1\"; echo exit=$?" ${viewer} ${good})
+  set_tests_properties("cli: --info" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "joints: 59\nend sites: 13\nframes: 2\nframe time: 0.008\nframe rate: 125\nduration: 0.016\nvalues per frame: 180\nrotation orders: YXZ\nskeleton: Neuron \\(Axis Neuron\\), no displacement, no reference\ndetected layout: 180 values: no displacement, no reference\nexit=0")
+  add_test(NAME "cli: --info on a bad file" COMMAND sh -c "\"$0\" --info \"$1\" 2>&1; echo exit=$?" ${viewer} ${bad})
+  set_tests_properties("cli: --info on a bad file" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "root-name-missing.bvh:2:5: expected a joint name after ROOT\nexit=1")
+  add_test(NAME "cli: --export-positions" COMMAND sh -c "\"$0\" --export-positions \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-40 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-positions.csv)
+  set_tests_properties("cli: --export-positions" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "wrote 2 frames to .*cli-positions.csv\nframe,time,Hips.x,Hips.y,Hips.z,RightUpL\n3\n")
+  add_test(NAME "cli: --export-angles" COMMAND sh -c "\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
+  set_tests_properties("cli: --export-angles" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
+    "wrote 2 frames to .*cli-angles.csv\nframe,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips\n3\n")
+
   # Benchmarks: one program each, named bench_<file>.
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   foreach(src ${bench_sources})
