@@ -25,7 +25,7 @@ struct Frame {
   WireFormat format = WireFormat::Unknown;
   bool with_displacement = false;  // binary header flags (text: derived from the count)
   bool with_reference = false;
-  std::uint64_t sequence = 0;      // per-decoder running count of good frames
+  std::uint64_t sequence = 0;        // per-decoder running count of good frames (1 = first)
   std::int64_t receive_time_ns = 0;  // steady clock, set by whoever received the bytes
   std::uint32_t value_count = 0;
   std::array<float, kMaxValues> values{};

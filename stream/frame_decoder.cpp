@@ -44,6 +44,16 @@ bool is_textual(const std::uint8_t* p, std::size_t n) {
   return true;
 }
 
+// The start of a text frame a sender could have written: "<digits><space><printable>", all
+// of it text. Lines found inside binary data rarely pass, so they count as garbage.
+bool looks_like_text_frame(const std::uint8_t* p, std::size_t n) {
+  std::size_t i = 0;
+  while (i < n && is_digit(p[i])) ++i;
+  if (i == 0 || i + 1 >= n || !is_separator(p[i])) return false;
+  while (i < n && is_separator(p[i])) ++i;
+  return i < n && is_printable(p[i]) && is_textual(p, n);
+}
+
 std::size_t neuron_count(bool displacement, bool reference) {
   return (displacement ? 354 : 180) + (reference ? 6 : 0);
 }
@@ -187,6 +197,16 @@ void FrameDecoder::fail_unrecognized(DecodeError error, std::uint64_t offset, Fr
   in_bad_run_ = true;
 }
 
+// An error in a text line that may be no text frame at all (bytes of binary data after a
+// false header): counted as its kind only when the line looks like a frame.
+void FrameDecoder::fail_text(bool frame_like, DecodeError error, std::uint64_t offset,
+                             FrameSink& sink) {
+  if (frame_like)
+    fail(error, offset, sink);
+  else
+    fail_unrecognized(DecodeError::Garbage, offset, sink);
+}
+
 namespace {
 
 int score_reading(std::uint32_t count, std::uint32_t disp, std::uint32_t ref, bool accepted) {
@@ -203,14 +223,14 @@ void FrameDecoder::decode_text(const std::uint8_t* line, std::size_t size, std::
   std::uint64_t avatar = 0;
   while (i < size && is_digit(line[i]) && i < 10) avatar = avatar * 10 + (line[i++] - '0');
   if (i == size || !is_separator(line[i]) || avatar > 0xFFFFFFFFu) {
-    fail(is_textual(line, size) ? DecodeError::NotANumber : DecodeError::Garbage, offset, sink);
+    fail_text(looks_like_text_frame(line, size), DecodeError::NotANumber, offset, sink);
     return;
   }
   while (i < size && is_separator(line[i])) ++i;
   const std::size_t name_begin = i;
   while (i < size && !is_separator(line[i])) {
     if (!is_printable(line[i])) {
-      fail(DecodeError::Garbage, offset, sink);
+      fail_unrecognized(DecodeError::Garbage, offset, sink);
       return;
     }
     ++i;
@@ -226,8 +246,7 @@ void FrameDecoder::decode_text(const std::uint8_t* line, std::size_t size, std::
       const std::size_t at = i + r.error_column;
       std::size_t end = at;
       while (end < size && !is_separator(line[end])) ++end;
-      fail(is_textual(line + at, end - at) ? DecodeError::NotANumber : DecodeError::Garbage,
-           offset + at, sink);
+      fail_text(is_textual(line, end), DecodeError::NotANumber, offset + at, sink);
       return;
     }
     case MotionLineResult::Status::NonFinite:
@@ -483,17 +502,13 @@ std::size_t FrameDecoder::consume(const std::uint8_t* d, std::size_t n, std::uin
         p = e + 2;
         break;
       case End::Bar:  // a single '|' is no terminator: drop the line up to the next one
-        fail(is_textual(d + p, e - p) ? DecodeError::NotANumber : DecodeError::Garbage, base + e,
-             sink);
+        fail_text(looks_like_text_frame(d + p, e - p), DecodeError::NotANumber, base + e, sink);
         discarding_ = true;
         p = e + 1;
         break;
       case End::LineFeed:
       case End::Binary:
-        if (is_textual(d + p, e - p))
-          fail(DecodeError::Truncated, base + p, sink);
-        else
-          fail_unrecognized(DecodeError::Garbage, base + p, sink);
+        fail_text(looks_like_text_frame(d + p, e - p), DecodeError::Truncated, base + p, sink);
         p = end == End::Binary ? e : e + 1;
         break;
       case End::None:
@@ -551,13 +566,13 @@ void FrameDecoder::feed(std::span<const std::uint8_t> bytes, FrameSink& sink) {
 
 void FrameDecoder::finish(FrameSink& sink) {
   if (buffered_ > 0) {
-    const bool textual = need_ == 0 && is_textual(buffer_.get(), buffered_);
-    if (discarding_ && need_ == 2 && buffered_ == 1) {
-      // a lone 0xFF left at the end of a discarded run: part of it
-    } else if (need_ != 0 || textual) {
+    if (discarding_) {
+      // a lone 0xFF kept at the end of a discarded run: part of that run
+    } else if (need_ != 0) {
       fail(DecodeError::Truncated, buffer_offset_, sink);
     } else {
-      fail_unrecognized(DecodeError::Garbage, buffer_offset_, sink);
+      fail_text(looks_like_text_frame(buffer_.get(), buffered_), DecodeError::Truncated,
+                buffer_offset_, sink);
     }
   }
   reset();

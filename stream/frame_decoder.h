@@ -92,6 +92,7 @@ class FrameDecoder {
   std::uint32_t next_counter(std::uint32_t avatar);
   void emit(FrameSink& sink);
   void fail(DecodeError error, std::uint64_t offset, FrameSink& sink);
+  void fail_text(bool frame_like, DecodeError error, std::uint64_t offset, FrameSink& sink);
   void fail_unrecognized(DecodeError error, std::uint64_t offset, FrameSink& sink);
 
   Options options_;
