@@ -12,9 +12,7 @@ using namespace mocap;
 
 namespace {
 glm::quat axis_angle(char axis, float deg) {
-  const glm::vec3 a = axis == 'X'   ? glm::vec3(1, 0, 0)
-                      : axis == 'Y' ? glm::vec3(0, 1, 0)
-                                    : glm::vec3(0, 0, 1);
+  const glm::vec3 a = axis == 'X' ? glm::vec3(1, 0, 0) : axis == 'Y' ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
   return glm::angleAxis(glm::radians(deg), a);
 }
 void check_close(const glm::mat3& a, const glm::mat3& b) {

@@ -47,10 +47,8 @@ TEST_CASE("the rotation order of a layout labels every bone's rotation channels"
 }
 
 TEST_CASE("both name variants are recognised and stand identically in the rest pose") {
-  const Skeleton legacy =
-      neuron_skeleton({NeuronVariant::AxisNeuron, true, false, EulerOrder::YXZ});
-  const Skeleton studio =
-      neuron_skeleton({NeuronVariant::AxisStudio, true, false, EulerOrder::YXZ});
+  const Skeleton legacy = neuron_skeleton({NeuronVariant::AxisNeuron, true, false, EulerOrder::YXZ});
+  const Skeleton studio = neuron_skeleton({NeuronVariant::AxisStudio, true, false, EulerOrder::YXZ});
   CHECK(studio.joints[10].name == "Neck");
   CHECK(studio.joints[11].name == "Neck1");
   CHECK(studio.joints[13].parent == 9);
