@@ -14,7 +14,7 @@ using mocap::TripleBuffer;
 namespace {
 
 #if defined(__SANITIZE_THREAD__)
-constexpr std::uint32_t kFrames = 200'000;  // TSan is ~20x slower; still millions of races tried
+constexpr std::uint32_t kFrames = 500'000;  // TSan is ~20x slower
 #else
 constexpr std::uint32_t kFrames = 2'000'000;
 #endif
