@@ -401,9 +401,15 @@ std::size_t FrameDecoder::consume(const std::uint8_t* d, std::size_t n, std::uin
             cut = q;
         } else if (left >= 10) {
           // Only the start of the next header is inside: its flags and count must agree.
-          const std::uint16_t count = read_u16(e + 6);
-          if (e[8] <= 1 && e[9] <= 1 &&
-              (count == neuron_count(e[8], e[9]) || count == options_.expected_values))
+          const auto agree = [&](std::uint32_t count, std::uint32_t disp, std::uint32_t ref) {
+            return disp <= 1 && ref <= 1 &&
+                   (count == neuron_count(disp, ref) ||
+                    (options_.expected_values != 0 && count == options_.expected_values));
+          };
+          // (An old header's u32 DataCount has zero upper bytes where the flags would be.)
+          if (agree(read_u16(e + 6), e[8], e[9]) ||
+              (e[8] == 0 && e[9] == 0 && is_accepted(read_u16(e + 6))) ||
+              (left >= 18 && agree(read_u32(e + 6), read_u32(e + 10), read_u32(e + 14))))
             cut = q;
         }
       }

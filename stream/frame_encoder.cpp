@@ -22,7 +22,7 @@ void encode_text(std::span<const float> values, const EncodeOptions& o,
                  std::vector<std::uint8_t>& out) {
   // Worst case per value: "-1.17549435e-38" is 15 characters, plus a space.
   const std::size_t start = out.size();
-  out.resize(start + 16 + o.avatar_name.size() + values.size() * 17 + 8);
+  out.resize(start + 16 + o.avatar_name.size() + values.size() * 17 + o.text_terminator.size());
   char* const begin = reinterpret_cast<char*>(out.data() + start);
   char* const end = reinterpret_cast<char*>(out.data() + out.size());
   char* p = std::to_chars(begin, end, o.avatar_index).ptr;
@@ -32,8 +32,7 @@ void encode_text(std::span<const float> values, const EncodeOptions& o,
     *p++ = ' ';
     p = std::to_chars(p, end, v).ptr;  // shortest form that reads back as the same float
   }
-  std::memcpy(p, " ||\r\n", 5);
-  p += 5;
+  p = std::copy(o.text_terminator.begin(), o.text_terminator.end(), p);
   out.resize(start + static_cast<std::size_t>(p - begin));
 }
 

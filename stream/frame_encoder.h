@@ -16,7 +16,10 @@ struct EncodeOptions {
   std::string_view avatar_name = "Avatar00";
   bool with_displacement = false;  // binary header flags
   bool with_reference = false;
-  std::uint32_t frame_index = 0;   // current binary header only
+  std::uint32_t frame_index = 0;  // current binary header only
+  // Text only: what follows the last value. Axis Neuron sends " ||\r\n"; other senders
+  // " ||\n", "||\n", "  ||\r\n" or a bare "||".
+  std::string_view text_terminator = " ||\r\n";
 };
 
 // Appends one encoded frame of `values` to `out`. Text: "<index> <name> v1 ... vN ||\r\n"

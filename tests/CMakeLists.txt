@@ -49,6 +49,8 @@ if(MOCAP_BUILD_TESTS)
 endif()
 
 if(MOCAP_FUZZ)
+  # The library under test needs coverage instrumentation too, or libFuzzer fuzzes blind.
+  target_compile_options(mocap_stream PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(src ${fuzz_sources})
     get_filename_component(stem ${src} NAME_WE)

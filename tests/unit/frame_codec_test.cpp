@@ -228,3 +228,17 @@ TEST_CASE("stats count frames, bytes and the last format") {
   CHECK(to_string(WireFormat::BinaryOld) == "binary (old header)");
   CHECK(to_string(DecodeError::LineTooLong) == "line too long");
 }
+
+TEST_CASE("the text terminator of other senders can be encoded and is decoded") {
+  const auto v = motion_values(180, 4);
+  std::vector<std::uint8_t> bytes;
+  for (std::string_view t : {" ||\n", "||\n", "  ||\r\n", "||", " ||\r\n"}) {
+    EncodeOptions o;
+    o.text_terminator = t;
+    encode_frame(v, o, bytes);
+  }
+  CHECK(std::string(bytes.end() - 5, bytes.end()) == " ||\r\n");
+  const auto sink = decode_whole(bytes);
+  CHECK(sink.errors.empty());
+  CHECK(sink.frames.size() == 5);
+}

@@ -170,11 +170,13 @@ TEST_CASE("a truncated binary frame followed by good ones") {
   std::vector<std::uint8_t> good;
   encode_frame(v, binary_options(354, WireFormat::BinaryCurrent, 5), good);
   for (WireFormat format : {WireFormat::BinaryCurrent, WireFormat::BinaryOld}) {
-    for (std::size_t cut : {12, 40, 63, 64, 100, 700, 4 * 354 - 4, 4 * 354, 4 * 354 + 30}) {
+    for (std::size_t cut : {12, 20, 40, 63, 64, 100, 700, 4 * 354 - 4, 4 * 354, 4 * 354 + 30}) {
       CAPTURE(cut);
       CAPTURE(to_string(format));
       std::vector<std::uint8_t> frame;
       encode_frame(v, binary_options(354, format, 5), frame);
+      good.clear();
+      encode_frame(v, binary_options(354, format, 5), good);
       std::vector<std::uint8_t> bytes(frame.begin(), frame.end() - cut);
       bytes.insert(bytes.end(), good.begin(), good.end());
       bytes.insert(bytes.end(), good.begin(), good.end());
