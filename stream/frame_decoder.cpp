@@ -524,14 +524,10 @@ std::size_t FrameDecoder::consume(const std::uint8_t* d, std::size_t n, std::uin
 }
 
 std::size_t FrameDecoder::bytes_wanted(std::span<const std::uint8_t> bytes) const {
-  if (need_ > buffered_) return need_ - buffered_;
-  // A text line: up to its terminator (and the byte after it: "||" and FF DD are two).
-  std::size_t end = bytes.size();
-  for (std::uint8_t c : {std::uint8_t{'\n'}, std::uint8_t{'|'}, std::uint8_t{0xFF}}) {
-    const void* hit = std::memchr(bytes.data(), c, end);
-    if (hit) end = static_cast<std::size_t>(static_cast<const std::uint8_t*>(hit) - bytes.data());
-  }
-  return end + 2;
+  if (need_ > buffered_) return need_ - buffered_;  // a binary frame: exactly its rest
+  // A text line: its end is unknown, so append a few KiB (one Neuron line is about 3 KiB)
+  // and let consume() scan only the new bytes. At most this much is copied per feed.
+  return std::min<std::size_t>(bytes.size(), 4096);
 }
 
 void FrameDecoder::feed(std::span<const std::uint8_t> bytes, FrameSink& sink) {
