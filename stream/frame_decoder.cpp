@@ -229,7 +229,8 @@ void FrameDecoder::decode_text(const std::uint8_t* line, std::size_t size, std::
   while (i < size && is_separator(line[i])) ++i;
   const std::size_t name_begin = i;
   while (i < size && !is_separator(line[i])) {
-    if (!is_printable(line[i])) {
+    // A name is printable ASCII or UTF-8 (an avatar may be named in any language).
+    if (!is_printable(line[i]) && (line[i] < 0x80 || line[i] == 0xFF)) {
       fail_unrecognized(DecodeError::Garbage, offset, sink);
       return;
     }
@@ -246,7 +247,7 @@ void FrameDecoder::decode_text(const std::uint8_t* line, std::size_t size, std::
       const std::size_t at = i + r.error_column;
       std::size_t end = at;
       while (end < size && !is_separator(line[end])) ++end;
-      fail_text(is_textual(line, end), DecodeError::NotANumber, offset + at, sink);
+      fail_text(is_textual(line + at, end - at), DecodeError::NotANumber, offset + at, sink);
       return;
     }
     case MotionLineResult::Status::NonFinite:

@@ -23,6 +23,9 @@ Status parse_token(const char* p, const char* end, float& v, const char*& next) 
   } else if (ec != std::errc()) {
     return Status::NotANumber;
   }
+  // MSVC prints non-finite values as 1.#INF, -1.#IND, 1.#QNAN, 1.#SNAN (Axis Neuron is a
+  // Windows program): a '#' right after the digits is a NaN/Inf, not a typo.
+  if (stop != end && *stop == '#') return Status::NonFinite;
   if (stop != end && !is_motion_separator(*stop)) return Status::NotANumber;
   if (!std::isfinite(v)) return Status::NonFinite;
   next = stop;

@@ -81,6 +81,7 @@ TEST_CASE("all four terminators, '||' without a line break, and the NUL-glued em
   REQUIRE(sink.frames.size() == 8);
   for (const auto& f : sink.frames) check_values(f, v);
   CHECK(sink.frames[6].name == "Avatarname");
+  CHECK(sink.frames[6].values[0] == v[0]);  // Hips X survives the glued NUL
   CHECK(sink.frames[7].frame_index == 7);
 }
 
@@ -251,7 +252,7 @@ TEST_CASE("an endless line is counted once, memory stays bounded, the next frame
 TEST_CASE("NaN and Inf, text and binary") {
   const auto v = motion_values(180, 14);
   std::vector<std::uint8_t> bytes;
-  for (std::string_view bad : {"nan", "-inf", "inf", "1e39", "-NaN"}) {
+  for (std::string_view bad : {"nan", "-inf", "inf", "1e39", "-NaN", "-1.#IND00", "1.#QNAN0"}) {
     std::string line = text_frame(v);
     const std::size_t at = line.find(' ', line.find("Avatar00") + 9) + 1;  // the 2nd value
     line.replace(at, line.find(' ', at) - at, bad);
@@ -267,8 +268,8 @@ TEST_CASE("NaN and Inf, text and binary") {
   const auto sink = decode_all_ways(bytes);
   REQUIRE(sink.frames.size() == 2);
   for (const auto& f : sink.frames) check_values(f, v);
-  CHECK(sink.count(DecodeError::NonFinite) == 7);
-  CHECK(total(sink) == 7);
+  CHECK(sink.count(DecodeError::NonFinite) == 9);
+  CHECK(total(sink) == 9);
 }
 
 TEST_CASE("a not-a-number value and a single bar") {
@@ -405,4 +406,14 @@ TEST_CASE("a long stream with every fault decodes the same in any chunking") {
   CHECK(whole.frames.size() >= good_frames * 8 / 10);
   CHECK(whole.frames.size() <= good_frames + 80);
   CHECK(total(whole) > 0);
+}
+
+TEST_CASE("an avatar named in UTF-8 is a frame; its name is kept") {
+  const auto v = motion_values(180, 20);
+  std::string line = text_frame(v);
+  line.replace(line.find("Avatar00"), 8, "\xE6\xBC\x94\xE5\x91\x98_1");  // "演员_1"
+  const auto sink = decode_all_ways(bytes_of(line));
+  REQUIRE(sink.frames.size() == 1);
+  CHECK(sink.frames[0].name == "\xE6\xBC\x94\xE5\x91\x98_1");
+  CHECK(sink.errors.empty());
 }
