@@ -1,4 +1,13 @@
 // Incremental decoder of a Perception Neuron BVH stream (text or binary frames).
+//
+// Rules (../shared/spec/protocol.md): a frame starting FF DD is binary (64-byte header, current
+// or old layout, whichever reading is self-consistent; token2 FF EE at +62 is required), any
+// other frame is a text line "<index> <name> v1 ... vN ||" ended by "||" (a line break after
+// it is optional). White space, NUL bytes and stray bars between frames are skipped.
+// Errors: Garbage and failed header candidates are counted once per run of bad bytes; every
+// other error once per frame. A binary candidate that fails skips one byte; a bad text line
+// skips to the next '\n', '|' or FF DD. A binary frame holding the start of another header
+// is Truncated and decoding restarts at that header.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -19,7 +28,7 @@ enum class DecodeError : unsigned char {
   NonFinite,     // NaN or Inf, text or binary
   WrongCount,    // a frame whose value count is not an accepted one
   LineTooLong,   // a text line over the bound with no terminator
-  BadHeader,     // binary: token1 found but token2, version or flags wrong
+  BadHeader,     // binary: token1 found but token2 or the flags wrong
   BadDataCount,  // binary: DataCount out of range
   Truncated,     // a frame cut short (stream ended or a new frame began inside it)
   kCount
