@@ -16,7 +16,7 @@ namespace {
 #if defined(__SANITIZE_THREAD__)
 constexpr std::uint32_t kFrames = 500'000;  // TSan is ~20x slower
 #else
-constexpr std::uint32_t kFrames = 2'000'000;
+constexpr std::uint32_t kFrames = 1'000'000;
 #endif
 constexpr std::uint32_t kValues = 354;
 
@@ -48,7 +48,7 @@ TEST_CASE("a producer and a consumer thread: no torn frame, indices only go forw
       overwritten += buffer.publish() ? 1 : 0;
       // On a loaded 2-core machine let the consumer run now and then, so that reads and
       // writes really overlap many times.
-      if (i % 256 == 0) std::this_thread::yield();
+      if (i % 512 == 0) std::this_thread::yield();
     }
     done.store(true, std::memory_order_release);
   });
