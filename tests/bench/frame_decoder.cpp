@@ -5,12 +5,37 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <random>
 #include <vector>
 
 #include "stream/frame_decoder.h"
 #include "stream/frame_encoder.h"
+
+// Every operator new in this program is counted: feeding the decoder must allocate nothing.
+static std::size_t g_allocations = 0;
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -76,23 +101,19 @@ struct CountingSink : mocap::FrameSink {
 };
 
 template <class F>
-double best_seconds(F&& run) {
-  double best = 1e9;
-  for (int i = 0; i < kRuns; ++i) {
-    const auto t0 = Clock::now();
-    run();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
-  }
-  return best;
+double seconds(F&& run) {
+  const auto t0 = Clock::now();
+  run();
+  return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-double decode_seconds(const std::vector<std::uint8_t>& bytes, std::size_t frames,
-                      double& checksum) {
-  return best_seconds([&] {
+double decode_seconds(const std::vector<std::uint8_t>& bytes, std::size_t frames, double& checksum,
+                      std::size_t chunk = kChunk) {
+  return seconds([&] {
     mocap::FrameDecoder decoder;
     CountingSink sink;
-    for (std::size_t at = 0; at < bytes.size(); at += kChunk)
-      decoder.feed({bytes.data() + at, std::min(kChunk, bytes.size() - at)}, sink);
+    for (std::size_t at = 0; at < bytes.size(); at += chunk)
+      decoder.feed({bytes.data() + at, std::min(chunk, bytes.size() - at)}, sink);
     decoder.finish(sink);
     if (sink.frames != frames || sink.errors != 0) {
       std::fprintf(stderr, "decoder lost frames: %llu of %zu, %llu errors\n",
@@ -107,7 +128,7 @@ double decode_seconds(const std::vector<std::uint8_t>& bytes, std::size_t frames
 // Baseline: every number in the same bytes through std::from_chars, other tokens skipped.
 double from_chars_seconds(const std::vector<std::uint8_t>& bytes, std::size_t& numbers,
                           double& checksum) {
-  return best_seconds([&] {
+  return seconds([&] {
     const char* p = reinterpret_cast<const char*>(bytes.data());
     const char* const end = p + bytes.size();
     double sum = 0;
@@ -132,7 +153,7 @@ double from_chars_seconds(const std::vector<std::uint8_t>& bytes, std::size_t& n
 
 double memcpy_seconds(const std::vector<std::uint8_t>& bytes, std::uint64_t& checksum) {
   static std::uint8_t sink_buffer[kChunk];
-  return best_seconds([&] {
+  return seconds([&] {
     std::uint64_t sum = 0;
     for (std::size_t at = 0; at < bytes.size(); at += kChunk) {
       const std::size_t n = std::min(kChunk, bytes.size() - at);
@@ -155,25 +176,55 @@ int main() {
   double c1 = 0, c2 = 0;
   std::size_t numbers = 0;
   std::uint64_t c3 = 0;
-  const double t_decode = decode_seconds(text, text_frames, c1);
-  const double t_from_chars = from_chars_seconds(text, numbers, c2);
-  const double b_decode = decode_seconds(binary, binary_frames, c1);
-  const double b_memcpy = memcpy_seconds(binary, c3);
+  // Rounds interleave every measurement, so that a load change on the shared machine hits
+  // the decoder and its baseline alike; the best of each is kept.
+  double t_decode = 1e9, t_from_chars = 1e9, b_decode = 1e9, b_memcpy = 1e9;
+  double t_small = 1e9, b_small = 1e9;
+  for (int round = 0; round < kRuns; ++round) {
+    t_decode = std::min(t_decode, decode_seconds(text, text_frames, c1));
+    t_from_chars = std::min(t_from_chars, from_chars_seconds(text, numbers, c2));
+    b_decode = std::min(b_decode, decode_seconds(binary, binary_frames, c1));
+    b_memcpy = std::min(b_memcpy, memcpy_seconds(binary, c3));
+    // One TCP segment (1448 bytes) per read: nearly every frame straddles reads.
+    t_small = std::min(t_small, decode_seconds(text, text_frames, c1, 1448));
+    b_small = std::min(b_small, decode_seconds(binary, binary_frames, c1, 1448));
+  }
 
-  std::printf("bench_frame_decoder: %zu values a frame, %zu KiB reads, best of %d runs\n", kValues,
-              kChunk >> 10, kRuns);
+  std::printf("bench_frame_decoder: %zu values a frame, %zu KiB reads, best of %d rounds\n",
+              kValues, kChunk >> 10, kRuns);
   std::printf("text   %6.1f MB, %6zu frames\n", mb_text, text_frames);
   std::printf("  FrameDecoder        %8.1f MB/s %10.0f frames/s\n", mb_text / t_decode,
               text_frames / t_decode);
   std::printf("  baseline from_chars %8.1f MB/s %10.0f frames/s (%zu numbers)\n",
               mb_text / t_from_chars, text_frames / t_from_chars, numbers);
   std::printf("  ratio decoder/baseline %.2f (target >= 0.70)\n", t_from_chars / t_decode);
+  std::printf("  FrameDecoder, 1448-byte reads %8.1f MB/s (ratio to baseline %.2f)\n",
+              mb_text / t_small, t_from_chars / t_small);
   std::printf("binary %6.1f MB, %6zu frames\n", mb_binary, binary_frames);
   std::printf("  FrameDecoder        %8.1f MB/s %10.0f frames/s (target >= 1000000)\n",
               mb_binary / b_decode, binary_frames / b_decode);
   std::printf("  baseline memcpy     %8.1f MB/s %10.0f frames/s\n", mb_binary / b_memcpy,
               binary_frames / b_memcpy);
   std::printf("  ratio decoder/memcpy %.3f\n", b_memcpy / b_decode);
+  std::printf("  FrameDecoder, 1448-byte reads %8.1f MB/s %10.0f frames/s\n", mb_binary / b_small,
+              binary_frames / b_small);
+  // Allocations while feeding text, binary and damaged bytes (1448-byte reads) to a decoder.
+  std::vector<std::uint8_t> damaged_bytes = text;  // a byte in ~1000 overwritten
+  for (std::size_t i = 0; i < damaged_bytes.size(); i += 997)
+    damaged_bytes[i] = static_cast<std::uint8_t>(i);
+  const auto& damaged = damaged_bytes;
+  mocap::FrameDecoder decoder;
+  CountingSink sink;
+  const std::size_t allocations_before = g_allocations;
+  for (const std::vector<std::uint8_t>* bytes : {&text, &binary, &damaged})
+    for (std::size_t at = 0; at < bytes->size(); at += 1448)
+      decoder.feed({bytes->data() + at, std::min<std::size_t>(1448, bytes->size() - at)}, sink);
+  decoder.finish(sink);
+  std::printf("allocations while decoding %.0f MB (%llu frames, %llu errors): %zu (program: %zu)\n",
+              (text.size() + binary.size() + damaged.size()) / 1e6,
+              static_cast<unsigned long long>(sink.frames),
+              static_cast<unsigned long long>(sink.errors), g_allocations - allocations_before,
+              g_allocations);
   std::printf("(checksums %.3f %.3f %llu)\n", c1, c2, static_cast<unsigned long long>(c3));
   return 0;
 }
