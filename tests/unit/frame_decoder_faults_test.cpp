@@ -236,6 +236,16 @@ TEST_CASE("an endless line is counted once, memory stays bounded, the next frame
     CHECK(total(sink) == 1);
     CHECK(sink.count(first == '1' ? DecodeError::LineTooLong : DecodeError::Garbage) == 1);
   }
+  SUBCASE("a line that never ends is counted once, not again at the end of the stream") {
+    std::vector<std::uint8_t> bytes;
+    append(bytes, text_frame(v));
+    const std::size_t at = bytes.size();
+    for (std::size_t i = 0; i < (1 << 20); ++i) bytes.push_back(i % 5 ? '3' : ' ');
+    const auto sink = decode_all_ways(bytes);
+    CHECK(sink.frames.size() == 1);
+    REQUIRE(total(sink) == 1);
+    CHECK(sink.errors[0] == DecodedError{DecodeError::LineTooLong, at + 1});  // after the space
+  }
   SUBCASE("and a line just under the bound is still a frame") {
     FrameDecoder::Options o;
     o.max_line_bytes = text_frame(v, " ").size();
