@@ -60,7 +60,7 @@ class Recorder {
 
   // Width of the patched "Frames:" number, right-padded with spaces.
   static constexpr std::size_t kFramesFieldWidth = 10;
-  static constexpr std::size_t kFrameTimeFieldWidth = 12;
+  static constexpr std::size_t kFrameTimeFieldWidth = 16;
 
  private:
   bool write_all(const char* data, std::size_t size);

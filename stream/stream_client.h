@@ -66,7 +66,7 @@ struct ClientStatus {
   FixedText<160> reason{};  // human words: "connection refused", "retrying in 1.0 s", ...
   double retry_in_s = 0.0;  // Retrying: seconds until the next attempt
   FixedText<128> host{};
-  std::uint16_t port = 0;
+  std::uint16_t port = 0;     // UDP bound to port 0: the port the system picked
   Transport transport = Transport::Tcp;
   std::uint64_t connects = 0;  // successful connections (TCP) or binds (UDP)
 
@@ -77,6 +77,9 @@ struct ClientStatus {
   DecoderStats decoder{};             // bad frames by kind, detected format and count
   std::uint64_t overwritten = 0;      // published frames the consumer never took
   std::uint64_t dropped_avatars = 0;  // frames for an avatar index >= kMaxAvatars
+  bool any_decode_error = false;      // the last bad piece of the stream, for the UI
+  DecodeError last_decode_error = DecodeError::Garbage;
+  std::uint64_t last_decode_error_offset = 0;  // byte offset in the connection's stream
 
   WireFormat format = WireFormat::Unknown;  // of the last frame
   std::uint32_t value_count = 0;

@@ -44,6 +44,10 @@ struct ServerOptions {
   std::function<void(std::uint64_t frame)> after_send;
 };
 
+// A synthetic clip of a Neuron layout: smooth motion (every angle a sine of its own phase,
+// values with all their float digits), for the demo fallback, tests and benchmarks.
+Clip make_synthetic_clip(std::size_t values_per_frame, std::size_t frames, double frame_time);
+
 class StreamServer {
  public:
   StreamServer(Clip clip, ServerOptions options);
