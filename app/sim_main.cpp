@@ -14,7 +14,9 @@
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
+extern "C" void on_signal(int) {
+  g_stop = true;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -33,10 +35,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cli.add_flag("--loop", o.loop, "loop the clip");
   cli.add_option("--udp", udp, "also send every frame as a UDP datagram to HOST:PORT");
-  cli.add_flag("--no-tcp", [&](std::int64_t) { o.tcp = false; }, "do not listen for TCP clients");
+  cli.add_flag(
+      "--no-tcp", [&](std::int64_t) { o.tcp = false; }, "do not listen for TCP clients");
   cli.add_option("--avatars", o.avatars, "send N avatars (indices 0..N-1), motion offset in time")
       ->check(CLI::Range(1, 64));
-  cli.add_option("--frames", o.frames, "stop after N frames (default: the clip, or endless with --loop)");
+  cli.add_option("--frames", o.frames,
+                 "stop after N frames (default: the clip, or endless with --loop)");
   cli.add_option("--avatar-name", o.avatar_name, "avatar name (default Avatar00, Avatar01, ...)");
   cli.add_flag("--wait", o.wait_for_client, "hold the first frame until a client connects");
   try {

@@ -19,7 +19,9 @@ namespace mocap::app {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) { g_interrupted = true; }
+extern "C" void on_interrupt(int) {
+  g_interrupted = true;
+}
 
 void print_decoder_errors(const DecoderStats& d, std::FILE* out) {
   std::fprintf(out, "bad frames: %llu", static_cast<unsigned long long>(d.errors_total()));
@@ -48,7 +50,8 @@ int run_headless_record(const ViewerOptions& o) {
   RecordRequest request;
   request.path = o.record;
   request.order = parse_euler_order(o.order).value_or(EulerOrder::YXZ);
-  request.variant = o.variant == "axis-studio" ? NeuronVariant::AxisStudio : NeuronVariant::AxisNeuron;
+  request.variant =
+      o.variant == "axis-studio" ? NeuronVariant::AxisStudio : NeuronVariant::AxisNeuron;
   if (!o.file.empty()) {  // a loaded header: the layout of a generic stream
     try {
       Clip clip = read_bvh_file(o.file);
@@ -125,12 +128,12 @@ int run_headless_record(const ViewerOptions& o) {
   demo.reset();
 
   const auto& d = final_status.decoder;
-  std::printf("received %llu frames (%llu bytes) from %s:%u, format %s, %u values; %llu connect(s)\n",
-              static_cast<unsigned long long>(final_status.total_frames),
-              static_cast<unsigned long long>(final_status.total_bytes), final_status.host.data(),
-              static_cast<unsigned>(final_status.port),
-              std::string(to_string(final_status.format)).c_str(), final_status.value_count,
-              static_cast<unsigned long long>(final_status.connects));
+  std::printf(
+      "received %llu frames (%llu bytes) from %s:%u, format %s, %u values; %llu connect(s)\n",
+      static_cast<unsigned long long>(final_status.total_frames),
+      static_cast<unsigned long long>(final_status.total_bytes), final_status.host.data(),
+      static_cast<unsigned>(final_status.port), std::string(to_string(final_status.format)).c_str(),
+      final_status.value_count, static_cast<unsigned long long>(final_status.connects));
   print_decoder_errors(d, stdout);
   std::printf("late frames: %llu, missing frames: %llu, frames for avatars >= %zu: %llu\n",
               static_cast<unsigned long long>(final_status.late_frames),

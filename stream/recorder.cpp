@@ -30,7 +30,9 @@ double snap_frame_time(double measured) {
 
 Recorder::Recorder() : Recorder(Options{}) {}
 Recorder::Recorder(Options options) : options_(options) {}
-Recorder::~Recorder() { stop(); }
+Recorder::~Recorder() {
+  stop();
+}
 
 bool Recorder::start(const std::string& path, const Skeleton& header, double frame_time) {
   stop();
@@ -162,8 +164,7 @@ bool Recorder::patch(std::uint64_t offset, const char* text, std::size_t width) 
   std::memcpy(field, text, std::min(std::strlen(text), width));
   std::size_t done = 0;
   while (done < width) {
-    const ssize_t n =
-        ::pwrite(fd_, field + done, width - done, static_cast<off_t>(offset + done));
+    const ssize_t n = ::pwrite(fd_, field + done, width - done, static_cast<off_t>(offset + done));
     if (n < 0) {
       if (errno == EINTR) continue;
       error_ = "recorder: patching " + path_ + " failed: " + std::strerror(errno);

@@ -23,15 +23,22 @@ std::int64_t steady_now_ns() {
       .count();
 }
 
-std::string_view to_string(Transport t) { return t == Transport::Udp ? "udp" : "tcp"; }
+std::string_view to_string(Transport t) {
+  return t == Transport::Udp ? "udp" : "tcp";
+}
 
 std::string_view to_string(ConnectionState s) {
   switch (s) {
-    case ConnectionState::Idle: return "idle";
-    case ConnectionState::Connecting: return "connecting";
-    case ConnectionState::Connected: return "connected";
-    case ConnectionState::Retrying: return "retrying";
-    case ConnectionState::Error: return "error";
+    case ConnectionState::Idle:
+      return "idle";
+    case ConnectionState::Connecting:
+      return "connecting";
+    case ConnectionState::Connected:
+      return "connected";
+    case ConnectionState::Retrying:
+      return "retrying";
+    case ConnectionState::Error:
+      return "error";
   }
   return "?";
 }
@@ -60,8 +67,7 @@ std::optional<ClientConfig> parse_endpoint(std::string_view text, ClientConfig b
   if (!port.empty()) {
     unsigned value = 0;
     const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), value);
-    if (ec != std::errc{} || end != port.data() + port.size() || value > 65535)
-      return std::nullopt;
+    if (ec != std::errc{} || end != port.data() + port.size() || value > 65535) return std::nullopt;
     base.port = static_cast<std::uint16_t>(value);
   }
   if (base.host.empty()) return std::nullopt;
@@ -117,8 +123,8 @@ struct StreamClient::Impl final : FrameSink {
   double backoff_s = 0.25;
   bool active = false;  // connect requested (not Idle)
   std::int64_t rx_time_ns = 0;
-  Frame scratch;        // frames of avatars beyond kMaxAvatars
-  ClientStatus st;      // the master copy; published by copy
+  Frame scratch;    // frames of avatars beyond kMaxAvatars
+  ClientStatus st;  // the master copy; published by copy
 
   // Health of avatar 0.
   std::array<float, kArrivalHistory> arrivals{};
@@ -332,8 +338,8 @@ struct StreamClient::Impl final : FrameSink {
     decoder->reset();
     asio::error_code ignored;
     tcp_socket.close(ignored);
-    const std::string why = ec == asio::error::eof ? std::string("the sender closed the connection")
-                                                   : ec.message();
+    const std::string why =
+        ec == asio::error::eof ? std::string("the sender closed the connection") : ec.message();
     schedule_retry(endpoint_text() + ": " + why);
   }
 
@@ -355,7 +361,9 @@ struct StreamClient::Impl final : FrameSink {
   void start_udp() {
     asio::error_code ec;
     const auto address = asio::ip::make_address(config.host, ec);
-    if (ec) return set_state(ConnectionState::Error, "UDP needs a local IP address to bind, not " + config.host);
+    if (ec)
+      return set_state(ConnectionState::Error,
+                       "UDP needs a local IP address to bind, not " + config.host);
     const udp::endpoint local(address, config.port);
     udp_socket.open(local.protocol(), ec);
     if (!ec) udp_socket.set_option(udp::socket::reuse_address(true), ec);

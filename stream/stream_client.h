@@ -66,7 +66,7 @@ struct ClientStatus {
   FixedText<160> reason{};  // human words: "connection refused", "retrying in 1.0 s", ...
   double retry_in_s = 0.0;  // Retrying: seconds until the next attempt
   FixedText<128> host{};
-  std::uint16_t port = 0;     // UDP bound to port 0: the port the system picked
+  std::uint16_t port = 0;  // UDP bound to port 0: the port the system picked
   Transport transport = Transport::Tcp;
   std::uint64_t connects = 0;  // successful connections (TCP) or binds (UDP)
 

@@ -43,7 +43,8 @@ Clip make_synthetic_clip(std::size_t values_per_frame, std::size_t frames, doubl
                                    Channel::Zrotation, Channel::Xrotation, Channel::Yrotation};
     std::size_t left = values_per_frame;
     for (int j = 0; left > 0; ++j) {
-      std::vector<Channel> ch(six.begin(), six.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(6, left)));
+      std::vector<Channel> ch(
+          six.begin(), six.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(6, left)));
       left -= ch.size();
       clip.skeleton.add_joint("Joint" + std::to_string(j), j - 1, {0.0f, j ? 10.0f : 0.0f, 0.0f},
                               std::move(ch));
@@ -165,7 +166,8 @@ struct StreamServer::Impl {
     }
     if (!options.udp_host.empty()) {
       const auto address = asio::ip::make_address(options.udp_host, ec);
-      if (ec) throw std::runtime_error("UDP destination '" + options.udp_host + "' is not an IP address");
+      if (ec)
+        throw std::runtime_error("UDP destination '" + options.udp_host + "' is not an IP address");
       udp_target = udp::endpoint(address, options.udp_port);
       udp_socket.open(udp_target.protocol(), ec);
       if (ec) throw std::runtime_error("cannot open a UDP socket: " + ec.message());
@@ -200,14 +202,14 @@ struct StreamServer::Impl {
 
   // Reads (and ignores) what the client sends, to see it go away.
   void watch(const std::shared_ptr<Client>& c) {
-    c->socket.async_read_some(asio::buffer(c->sink),
-                              [this, c](const asio::error_code& ec, std::size_t) {
-                                if (c->dead) return;
-                                if (ec) return drop(c, ec == asio::error::eof
-                                                           ? std::string("disconnected")
-                                                           : "disconnected (" + ec.message() + ")");
-                                watch(c);
-                              });
+    c->socket.async_read_some(
+        asio::buffer(c->sink), [this, c](const asio::error_code& ec, std::size_t) {
+          if (c->dead) return;
+          if (ec)
+            return drop(c, ec == asio::error::eof ? std::string("disconnected")
+                                                  : "disconnected (" + ec.message() + ")");
+          watch(c);
+        });
   }
 
   void drop(const std::shared_ptr<Client>& c, const std::string& why) {
@@ -256,9 +258,8 @@ struct StreamServer::Impl {
   }
 
   bool all_idle() const {
-    return std::all_of(clients.begin(), clients.end(), [](const auto& c) {
-      return !c->writing && c->pending.empty();
-    });
+    return std::all_of(clients.begin(), clients.end(),
+                       [](const auto& c) { return !c->writing && c->pending.empty(); });
   }
 
   void after_write_progress() {
@@ -311,8 +312,8 @@ struct StreamServer::Impl {
     const std::uint64_t k = next_frame++;
     batch.clear();
     for (int a = 0; a < options.avatars; ++a) {
-      const std::uint64_t shift =
-          clip.frame_count * static_cast<std::uint64_t>(a) / static_cast<std::uint64_t>(options.avatars);
+      const std::uint64_t shift = clip.frame_count * static_cast<std::uint64_t>(a) /
+                                  static_cast<std::uint64_t>(options.avatars);
       const std::size_t src = static_cast<std::size_t>((k + shift) % clip.frame_count);
       std::fill_n(work.begin(), prefix, 0.0f);
       const auto values = clip.frame(src);
@@ -375,7 +376,9 @@ struct StreamServer::Impl {
 StreamServer::StreamServer(Clip clip, ServerOptions options)
     : impl_(std::make_unique<Impl>(std::move(clip), std::move(options))) {}
 
-StreamServer::~StreamServer() { stop(); }
+StreamServer::~StreamServer() {
+  stop();
+}
 
 void StreamServer::start() {
   if (impl_->thread.joinable()) return;
@@ -407,10 +410,20 @@ bool StreamServer::wait_done(double seconds) {
                                  [&] { return impl_->done; });
 }
 
-std::uint16_t StreamServer::port() const { return impl_->bound_port; }
-std::size_t StreamServer::clients() const { return impl_->client_count; }
-std::uint64_t StreamServer::frames_sent() const { return impl_->sent; }
-std::uint64_t StreamServer::clients_accepted() const { return impl_->accepted; }
-double StreamServer::rate_hz() const { return impl_->effective_rate; }
+std::uint16_t StreamServer::port() const {
+  return impl_->bound_port;
+}
+std::size_t StreamServer::clients() const {
+  return impl_->client_count;
+}
+std::uint64_t StreamServer::frames_sent() const {
+  return impl_->sent;
+}
+std::uint64_t StreamServer::clients_accepted() const {
+  return impl_->accepted;
+}
+double StreamServer::rate_hz() const {
+  return impl_->effective_rate;
+}
 
 }  // namespace mocap

@@ -17,8 +17,9 @@ namespace mocap::test {
 
 // Waits (polling) until `done` is true or `seconds` pass; returns done().
 inline bool wait_until(const std::function<bool()>& done, double seconds = 10.0) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(seconds));
+  const auto end = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(seconds));
   while (!done()) {
     if (std::chrono::steady_clock::now() > end) return done();
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

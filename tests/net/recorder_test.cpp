@@ -134,20 +134,23 @@ TEST_CASE("recording a live stream through the client: every frame, the stream's
     so.wait_for_client = true;
     so.reference = true;  // 360 values on the wire
     StreamServer server(clip, so);
-    const auto path = out_path(std::string("client_record_") + std::string(to_string(format)) + ".bvh");
+    const auto path =
+        out_path(std::string("client_record_") + std::string(to_string(format)) + ".bvh");
     StreamClient::Options o = client_options(0);
     o.connect_on_start = false;
     StreamClient client(o);
     RecordRequest r;
     r.path = path.string();
     client.start_recording(r);
-    REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.recorder.waiting_for_layout; }));
+    REQUIRE(
+        wait_status(client, [](const ClientStatus& s) { return s.recorder.waiting_for_layout; }));
     server.start();
     ClientConfig c;
     c.port = server.port();
     client.connect(c);
     REQUIRE(server.wait_done(30.0));
-    REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.recorder.frames_written == 2000; }, 30.0));
+    REQUIRE(wait_status(
+        client, [](const ClientStatus& s) { return s.recorder.frames_written == 2000; }, 30.0));
     client.stop_recording();
     REQUIRE(wait_status(client, [](const ClientStatus& s) {
       return !s.recorder.recording && !s.recorder.waiting_for_layout;
@@ -188,7 +191,8 @@ TEST_CASE("recording a count with no header is refused with a reason") {
   g.path = out_path("generic.bvh").string();
   g.generic_header = clip.skeleton;
   client.start_recording(g);
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.recorder.frames_written >= 20; }));
+  REQUIRE(
+      wait_status(client, [](const ClientStatus& s) { return s.recorder.frames_written >= 20; }));
   client.stop_recording();
   REQUIRE(wait_status(client, [](const ClientStatus& s) {
     return !s.recorder.recording && !s.recorder.waiting_for_layout;

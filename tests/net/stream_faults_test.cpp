@@ -62,11 +62,13 @@ TEST_CASE("sender killed mid-frame: Truncated counted, nothing before it lost, r
     }));
   }
   CHECK(tap.size() == 10);
-  REQUIRE(wait_status(*client, [](const ClientStatus& st) { return st.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(
+      *client, [](const ClientStatus& st) { return st.state == ConnectionState::Retrying; }));
   // A new sender on the same port: the client comes back by itself.
   std::vector<std::uint8_t> second;
   for (std::uint32_t i = 0; i < 5; ++i) {
-    const auto f = encoded(frame_values(354, 100.0f + static_cast<float>(i)), WireFormat::BinaryCurrent, i);
+    const auto f =
+        encoded(frame_values(354, 100.0f + static_cast<float>(i)), WireFormat::BinaryCurrent, i);
     second.insert(second.end(), f.begin(), f.end());
   }
   RawServer revived([&](asio::ip::tcp::socket& s, int) { write_bytes(s, second); }, port);
@@ -74,7 +76,8 @@ TEST_CASE("sender killed mid-frame: Truncated counted, nothing before it lost, r
   const auto items = tap.items();
   REQUIRE(items.size() == 15);
   for (std::size_t i = 0; i < 10; ++i) CHECK(items[i].values[0] == static_cast<float>(i));
-  for (std::size_t i = 0; i < 5; ++i) CHECK(items[10 + i].values[0] == 100.0f + static_cast<float>(i));
+  for (std::size_t i = 0; i < 5; ++i)
+    CHECK(items[10 + i].values[0] == 100.0f + static_cast<float>(i));
   REQUIRE(wait_status(*client, [](const ClientStatus& st) { return st.connects == 2; }));
   const auto& st = client->status();
   CHECK(st.decoder.errors[static_cast<std::size_t>(DecodeError::Truncated)] == 1);
@@ -95,13 +98,15 @@ TEST_CASE("garbage between frames is counted and skipped; the frames around it a
   text += good(3.0f);
   const auto bin = encoded(frame_values(180, 4.0f), WireFormat::BinaryCurrent, 7);
   text.append(bin.begin(), bin.end());
-  text += "\xff\xdd junk that starts like a binary header but is not one..........................\n";
+  text +=
+      "\xff\xdd junk that starts like a binary header but is not one..........................\n";
   text += good(5.0f);
   FrameCollector tap;
   RawServer server([&](asio::ip::tcp::socket& s, int) { write_text(s, text); });
   StreamClient client(client_options(server.port(), &tap));
   REQUIRE(wait_until([&] { return tap.size() >= 5; }, 5.0));
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(client,
+                      [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   const auto items = tap.items();
   REQUIRE(items.size() == 5);
   for (std::size_t i = 0; i < 5; ++i) CHECK(items[i].values[0] == static_cast<float>(i + 1));
@@ -128,7 +133,8 @@ TEST_CASE("an endless line is cut at the bound, counted, and the next frame deco
   });
   StreamClient client(client_options(server.port(), &tap));
   REQUIRE(wait_until([&] { return tap.size() >= 2; }, 5.0));
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(client,
+                      [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   const auto items = tap.items();
   REQUIRE(items.size() == 2);
   CHECK(items[1].values[0] == 2.0f);
@@ -147,7 +153,8 @@ TEST_CASE("a frame with a wrong value count is counted; the stream goes on") {
   });
   StreamClient client(client_options(server.port(), &tap));
   REQUIRE(wait_until([&] { return tap.size() >= 3; }, 5.0));
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(client,
+                      [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   const auto items = tap.items();
   REQUIRE(items.size() == 3);
   CHECK(items[0].values[0] == 1.0f);
@@ -163,12 +170,14 @@ TEST_CASE("skipped binary frame indices count as missing; frames beyond 8 avatar
   FrameCollector tap;
   RawServer server([&](asio::ip::tcp::socket& s, int) {
     for (std::uint32_t i : {0u, 1u, 2u, 5u, 6u, 10u})
-      write_bytes(s, encoded(frame_values(180, static_cast<float>(i)), WireFormat::BinaryCurrent, i));
+      write_bytes(s,
+                  encoded(frame_values(180, static_cast<float>(i)), WireFormat::BinaryCurrent, i));
     write_bytes(s, encoded(frame_values(180, 50.0f), WireFormat::BinaryCurrent, 0, 9));
   });
   StreamClient client(client_options(server.port(), &tap));
   REQUIRE(wait_until([&] { return tap.size() >= 7; }, 5.0));
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(client,
+                      [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   const auto& s = client.status();
   CHECK(s.missing_frames == 2 + 3);
   CHECK(s.dropped_avatars == 1);
@@ -178,7 +187,10 @@ TEST_CASE("skipped binary frame indices count as missing; frames beyond 8 avatar
 
 TEST_CASE("the client shuts down cleanly in every state") {
   // Connecting to a port nobody serves, then destroyed while retrying.
-  { StreamClient c(client_options(free_port())); std::this_thread::sleep_for(std::chrono::milliseconds(30)); }
+  {
+    StreamClient c(client_options(free_port()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
   // Destroyed while connected and receiving.
   const Clip clip = make_synthetic_clip(180, 10, 1.0 / 120.0);
   ServerOptions so;
@@ -192,10 +204,13 @@ TEST_CASE("the client shuts down cleanly in every state") {
     REQUIRE(wait_status(c, [](const ClientStatus& s) { return s.total_frames > 5; }));
   }
   // A sender that accepts and never writes.
-  RawServer silent([](asio::ip::tcp::socket&, int) { std::this_thread::sleep_for(std::chrono::milliseconds(200)); });
+  RawServer silent([](asio::ip::tcp::socket&, int) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  });
   {
     StreamClient c(client_options(silent.port()));
-    REQUIRE(wait_status(c, [](const ClientStatus& s) { return s.state == ConnectionState::Connected; }));
+    REQUIRE(wait_status(
+        c, [](const ClientStatus& s) { return s.state == ConnectionState::Connected; }));
   }
   CHECK(wait_until([&] { return server.clients() == 0; }, 5.0));
 }

@@ -41,7 +41,8 @@ void run_case(const Case& c, std::size_t frames) {
   REQUIRE(server.wait_done(30.0));
   REQUIRE(wait_until([&] { return tap.size() >= frames; }, 30.0));
   // The sender closed after the last frame: the client must have seen a clean end.
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
+  REQUIRE(wait_status(client,
+                      [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   const auto items = tap.items();
   REQUIRE(items.size() == frames);
   const std::size_t prefix = c.reference ? 6 : 0;
@@ -52,10 +53,12 @@ void run_case(const Case& c, std::size_t frames) {
       ++bad;
       continue;
     }
-    const bool zeros = std::all_of(it.values.begin(), it.values.begin() + static_cast<std::ptrdiff_t>(prefix),
-                                   [](float v) { return v == 0.0f; });
+    const bool zeros =
+        std::all_of(it.values.begin(), it.values.begin() + static_cast<std::ptrdiff_t>(prefix),
+                    [](float v) { return v == 0.0f; });
     const bool values_ok = zeros && same_bits(std::span(it.values).subspan(prefix), clip.frame(i));
-    const bool index_ok = c.format != WireFormat::BinaryCurrent || (it.sender_index && it.frame_index == i);
+    const bool index_ok =
+        c.format != WireFormat::BinaryCurrent || (it.sender_index && it.frame_index == i);
     if (!values_ok || !index_ok || it.format != c.format || it.avatar != 0) ++bad;
   }
   CHECK(bad == 0);
@@ -78,11 +81,11 @@ void run_case(const Case& c, std::size_t frames) {
 }  // namespace
 
 TEST_CASE("emulator to client: text, binary and old binary, 180/186/354/360 values, every frame") {
-  for (const Case& c : {Case{WireFormat::Text, 180, false}, Case{WireFormat::Text, 354, false},
-                        Case{WireFormat::Text, 354, true}, Case{WireFormat::BinaryCurrent, 180, false},
-                        Case{WireFormat::BinaryCurrent, 354, false},
-                        Case{WireFormat::BinaryCurrent, 180, true}, Case{WireFormat::BinaryOld, 180, false},
-                        Case{WireFormat::BinaryOld, 354, true}})
+  for (const Case& c :
+       {Case{WireFormat::Text, 180, false}, Case{WireFormat::Text, 354, false},
+        Case{WireFormat::Text, 354, true}, Case{WireFormat::BinaryCurrent, 180, false},
+        Case{WireFormat::BinaryCurrent, 354, false}, Case{WireFormat::BinaryCurrent, 180, true},
+        Case{WireFormat::BinaryOld, 180, false}, Case{WireFormat::BinaryOld, 354, true}})
     run_case(c, 2000);
 }
 
@@ -101,7 +104,8 @@ TEST_CASE("paced at 240 Hz: the rate, the inter-arrival history and no late or m
   REQUIRE(server.wait_done(10.0));
   REQUIRE(wait_until([&] { return tap.size() >= 360; }, 5.0));
   const auto items = tap.items();
-  const double span_s = static_cast<double>(items.back().receive_time_ns - items.front().receive_time_ns) * 1e-9;
+  const double span_s =
+      static_cast<double>(items.back().receive_time_ns - items.front().receive_time_ns) * 1e-9;
   CHECK(span_s == doctest::Approx(359.0 / 240.0).epsilon(0.05));
   REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.arrival_count >= 300; }));
   const ClientStatus s = client.status();
@@ -193,10 +197,12 @@ TEST_CASE("connect() switches to another sender at run time; disconnect() goes i
   }));
   CHECK(client.status().connects == 2);
   client.disconnect();
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Idle; }));
+  REQUIRE(
+      wait_status(client, [](const ClientStatus& s) { return s.state == ConnectionState::Idle; }));
   const std::uint64_t frames = client.status().total_frames;
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  CHECK(wait_status(client, [&](const ClientStatus& s) { return s.total_frames == frames; }, 1.0));
+  CHECK(wait_status(
+      client, [&](const ClientStatus& s) { return s.total_frames == frames; }, 1.0));
   client.reconnect();
   REQUIRE(wait_status(client, [&](const ClientStatus& s) { return s.total_frames > frames + 10; }));
 }
@@ -228,7 +234,8 @@ TEST_CASE("UDP: a few hundred datagrams over loopback, every one decoded") {
     REQUIRE(items.size() == before + 300);
     std::size_t bad = 0;
     for (std::size_t i = 0; i < 300; ++i)
-      if (!same_bits(items[before + i].values, clip.frame(i)) || items[before + i].format != format) ++bad;
+      if (!same_bits(items[before + i].values, clip.frame(i)) || items[before + i].format != format)
+        ++bad;
     CHECK(bad == 0);
   }
   CHECK(client.status().decoder.errors_total() == 0);
