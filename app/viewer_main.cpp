@@ -25,13 +25,13 @@ int main(int argc, char** argv) {
   cli.add_flag("--headless", o.headless, "render offscreen through OSMesa (no window)");
   cli.add_option("--screenshot", o.screenshot, "render to OUT.png and exit");
   cli.add_option_function<std::string>(
-         "--size",
-         [&](const std::string& s) {
-           if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 ||
-               o.height <= 0 || o.width > 16384 || o.height > 16384)
-             throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
-         },
-         "image or window size WxH (default 1280x720)");
+      "--size",
+      [&](const std::string& s) {
+        if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 ||
+            o.height <= 0 || o.width > 16384 || o.height > 16384)
+          throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
+      },
+      "image or window size WxH (default 1280x720)");
   cli.add_option("--frame", o.frame, "frame to show or start playback at");
   cli.add_option("--camera", o.camera, "front|side|top|left-hand|right-hand|follow")
       ->check(CLI::IsMember({"front", "side", "top", "left-hand", "right-hand", "follow"}));

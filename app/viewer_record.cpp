@@ -27,7 +27,7 @@ void print_decoder_errors(const DecoderStats& d, std::FILE* out) {
   std::fprintf(out, "bad frames: %llu", static_cast<unsigned long long>(d.errors_total()));
   for (std::size_t k = 0; k < kDecodeErrorKinds; ++k) {
     const auto kind = static_cast<DecodeError>(k);
-    std::fprintf(out, "%s %s=%llu", k == 0 ? " (" : ",", std::string(to_string(kind)).c_str(),
+    std::fprintf(out, "%s%s: %llu", k == 0 ? " (" : ", ", std::string(to_string(kind)).c_str(),
                  static_cast<unsigned long long>(d.errors[k]));
   }
   std::fprintf(out, ")\n");

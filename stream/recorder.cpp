@@ -21,7 +21,7 @@ constexpr double kDefaultFrameTime = 1.0 / 60.0;
 
 double snap_frame_time(double measured) {
   if (!(measured > 0.0)) return measured;
-  for (double hz : {24.0, 25.0, 30.0, 50.0, 60.0, 90.0, 100.0, 120.0, 240.0}) {
+  for (double hz : {24.0, 25.0, 30.0, 50.0, 60.0, 90.0, 100.0, 120.0, 125.0, 240.0}) {
     const double t = 1.0 / hz;
     if (std::fabs(measured - t) <= 0.02 * t) return t;
   }

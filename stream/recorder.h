@@ -82,7 +82,7 @@ class Recorder {
 };
 
 // Snaps a measured frame time to 1/rate for a usual rate (24, 25, 30, 50, 60, 90, 100,
-// 120, 240 Hz) when within 2 %; otherwise returns it unchanged.
+// 120, 125, 240 Hz) when within 2 %; otherwise returns it unchanged.
 double snap_frame_time(double measured);
 
 }  // namespace mocap

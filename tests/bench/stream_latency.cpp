@@ -1,0 +1,170 @@
+// Latency over loopback at 120 Hz: from the emulator handing a frame's bytes to the socket
+// to that frame being readable from the client's triple buffer (a consumer spinning on
+// take_frame). Same-run baseline: a bare blocking TCP read of frames of the same size.
+//   bench_stream_latency [--frames N] [--rate HZ] [--format text|binary]
+#include <algorithm>
+#include <asio.hpp>
+#include <atomic>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "stream/frame_encoder.h"
+#include "stream/stream_client.h"
+#include "stream/stream_server.h"
+
+using namespace mocap;
+
+namespace {
+
+struct Percentiles {
+  double p50, p99, max;
+};
+
+Percentiles percentiles(std::vector<double> v) {
+  if (v.empty()) return {0, 0, 0};
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
+  };
+  return {at(0.50), at(0.99), v.back()};
+}
+
+void print_row(const char* what, const Percentiles& p) {
+  std::printf("  %-46s p50 %8.1f us   p99 %8.1f us   max %8.1f us\n", what, p.p50, p.p99, p.max);
+}
+
+// Baseline: the same byte count written at the same rate to a plain socket, read by a
+// thread blocked in read(); latency = read returned - just before write().
+std::vector<double> bare_tcp_latency(std::size_t frame_bytes, std::size_t frames, double rate) {
+  asio::io_context io;
+  asio::ip::tcp::acceptor acceptor(io, {asio::ip::make_address("127.0.0.1"), 0});
+  asio::ip::tcp::socket writer(io), reader(io);
+  writer.connect(acceptor.local_endpoint());
+  acceptor.accept(reader);
+  writer.set_option(asio::ip::tcp::no_delay(true));
+  std::vector<std::int64_t> sent(frames, 0);
+  std::vector<double> latency;
+  latency.reserve(frames);
+  std::thread rx([&] {
+    std::vector<std::uint8_t> buf(frame_bytes);
+    for (std::size_t i = 0; i < frames; ++i) {
+      asio::read(reader, asio::buffer(buf));
+      const std::int64_t now = steady_now_ns();
+      std::uint32_t k = 0;
+      std::memcpy(&k, buf.data(), sizeof k);
+      latency.push_back(static_cast<double>(now - sent[k]) * 1e-3);
+    }
+  });
+  std::vector<std::uint8_t> buf(frame_bytes, 0);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < frames; ++i) {
+    std::this_thread::sleep_until(
+        start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(static_cast<double>(i) / rate)));
+    const auto k = static_cast<std::uint32_t>(i);
+    std::memcpy(buf.data(), &k, sizeof k);
+    sent[i] = steady_now_ns();
+    asio::write(writer, asio::buffer(buf));
+  }
+  rx.join();
+  return latency;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::size_t frames = 10000;
+  double rate = 120.0;
+  std::string format = "binary";
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--frames")
+      frames = std::stoul(argv[i + 1]);
+    else if (a == "--rate")
+      rate = std::stod(argv[i + 1]);
+    else if (a == "--format")
+      format = argv[i + 1];
+  }
+  const WireFormat wf = format == "text" ? WireFormat::Text : WireFormat::BinaryCurrent;
+  const std::size_t values = 354;
+  std::printf("stream latency: %zu frames at %.0f Hz, %s, %zu values, loopback TCP\n", frames, rate,
+              format.c_str(), values);
+
+  // Frame k carries k in value 0 (exact in a float up to 2^24); the server records when it
+  // began encoding frame k and when the write of its bytes returned.
+  std::vector<std::atomic<std::int64_t>> before(frames), after(frames);
+  const Clip clip = make_synthetic_clip(values, 600, 1.0 / rate);
+  ServerOptions so;
+  so.port = 0;
+  so.format = wf;
+  so.rate_hz = rate;
+  so.loop = true;
+  so.frames = frames;
+  so.wait_for_client = true;
+  so.before_encode = [&](std::uint32_t, std::uint64_t k, std::span<float> v) {
+    v[0] = static_cast<float>(k);
+    before[k].store(steady_now_ns(), std::memory_order_release);
+  };
+  so.after_send = [&](std::uint64_t k) {
+    after[k].store(steady_now_ns(), std::memory_order_release);
+  };
+  StreamServer server(clip, so);
+  server.start();
+
+  StreamClient::Options co;
+  co.config.port = server.port();
+  StreamClient client(co);
+
+  std::vector<std::int64_t> taken(frames, 0), received(frames, 0);
+  std::size_t got = 0, skipped = 0;
+  std::int64_t last_k = -1;
+  const auto deadline =
+      std::chrono::steady_clock::now() +
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(static_cast<double>(frames) / rate + 10.0));
+  while (got < frames && std::chrono::steady_clock::now() < deadline) {
+    if (!client.take_frame(0)) {  // spin (yielding: 2 cores are shared with the sender)
+      std::this_thread::yield();
+      continue;
+    }
+    const std::int64_t now = steady_now_ns();
+    const Frame& f = client.frame(0);
+    const auto k = static_cast<std::int64_t>(f.values[0]);
+    if (k < 0 || static_cast<std::size_t>(k) >= frames) continue;
+    if (k != last_k + 1) skipped += static_cast<std::size_t>(k - last_k - 1);
+    last_k = k;
+    taken[static_cast<std::size_t>(k)] = now;
+    received[static_cast<std::size_t>(k)] = f.receive_time_ns;
+    ++got;
+    if (static_cast<std::size_t>(k) + 1 == frames) break;
+  }
+  server.wait_done(5.0);
+
+  std::vector<double> from_write, from_encode, from_receive;
+  for (std::size_t k = 0; k < frames; ++k) {
+    if (!taken[k]) continue;
+    const std::int64_t a = after[k].load(), b = before[k].load();
+    // The client can take a frame before the server thread gets back from write(): that
+    // is a latency below the clock's resolution of this hand-over; count it as 0.
+    if (a) from_write.push_back(std::max(0.0, static_cast<double>(taken[k] - a) * 1e-3));
+    if (b) from_encode.push_back(static_cast<double>(taken[k] - b) * 1e-3);
+    from_receive.push_back(static_cast<double>(taken[k] - received[k]) * 1e-3);
+  }
+  std::printf("  frames taken %zu of %zu (skipped by the consumer: %zu)\n", got, frames, skipped);
+  const Percentiles w = percentiles(from_write), e = percentiles(from_encode);
+  print_row("write() returned -> readable in the buffer", w);
+  print_row("encode began -> readable in the buffer", e);
+  print_row("read completed (receive stamp) -> taken", percentiles(from_receive));
+
+  const std::size_t frame_bytes = wf == WireFormat::Text ? 3000 : 64 + 4 * values;
+  const Percentiles base =
+      percentiles(bare_tcp_latency(frame_bytes, std::min<std::size_t>(frames, 2000), rate));
+  print_row("baseline: bare blocking TCP write -> read", base);
+  std::printf("  ratio (encode began -> readable) / baseline: p50 %.2fx, p99 %.2fx\n",
+              e.p50 / base.p50, e.p99 / base.p99);
+  std::printf("  target p99 < 200 us: %s\n", e.p99 < 200.0 ? "met" : "NOT met");
+  return 0;
+}
