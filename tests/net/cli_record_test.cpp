@@ -1,0 +1,100 @@
+// The two programs end to end: mocap-stream-sim serves a file, mocap-viewer --headless
+// --record records it; the recording is read back and compared with the file.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "stream/bvh_reader.h"
+#include "stream/bvh_writer.h"
+#include "stream/stream_server.h"
+#include "test_support.h"
+
+using namespace mocap;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path app_dir() {
+  return mocap::test::output_dir().parent_path().parent_path() / "app";
+}
+
+bool have_programs() {
+  if (fs::exists(app_dir() / "mocap-stream-sim") && fs::exists(app_dir() / "mocap-viewer"))
+    return true;
+  MESSAGE("SKIPPED: mocap-stream-sim / mocap-viewer not built in " << app_dir().string());
+  return false;
+}
+
+std::string run(const std::string& command, int& exit_code) {
+  std::string out;
+  FILE* p = ::popen(command.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = ::pclose(p);
+  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of the file") {
+  if (!have_programs()) return;
+  const fs::path dir = mocap::test::output_dir() / "net";
+  fs::create_directories(dir);
+  const fs::path clip_path = dir / "cli_clip.bvh", out_path = dir / "cli_record.bvh";
+  const Clip clip = make_synthetic_clip(354, 400, 1.0 / 120.0);
+  write_bvh_file(clip, clip_path);
+
+  for (const char* format : {"binary", "text", "binary-old"}) {
+    CAPTURE(format);
+    fs::remove(out_path);
+    const std::string sim = (app_dir() / "mocap-stream-sim").string() + " " + clip_path.string() +
+                            " --port 0 --rate 1000 --wait --format " + format;
+    FILE* sim_out = ::popen(sim.c_str(), "r");
+    REQUIRE(sim_out != nullptr);
+    unsigned port = 0;
+    char line[512];
+    while (port == 0 && std::fgets(line, sizeof line, sim_out))
+      if (std::sscanf(line, "port %u", &port) == 1) break;
+    REQUIRE(port != 0);
+
+    int code = -1;
+    const std::string out = run((app_dir() / "mocap-viewer").string() +
+                                    " --headless --connect 127.0.0.1:" + std::to_string(port) +
+                                    " --record " + out_path.string() + " --duration 1.5 2>&1",
+                                code);
+    CAPTURE(out);
+    CHECK(code == 0);
+    CHECK(out.find("recorded 400 frames") != std::string::npos);
+    CHECK(out.find("bad frames: 0") != std::string::npos);
+    std::string sim_log;
+    while (std::fgets(line, sizeof line, sim_out)) sim_log += line;
+    CHECK(::pclose(sim_out) == 0);  // the sim exits by itself once every frame is sent
+    CAPTURE(sim_log);
+    CHECK(sim_log.find("connected (1 connected)") != std::string::npos);
+    CHECK(sim_log.find("sent 400 frames") != std::string::npos);
+
+    const Clip back = read_bvh_file(out_path);
+    REQUIRE(back.frame_count == 400);
+    REQUIRE(back.values.size() == clip.values.size());
+    CHECK(std::memcmp(back.values.data(), clip.values.data(), clip.values.size() * sizeof(float)) ==
+          0);
+  }
+}
+
+TEST_CASE("mocap-viewer --headless with nobody sending keeps trying and exits 0") {
+  if (!have_programs()) return;
+  int code = -1;
+  const std::string out = run((app_dir() / "mocap-viewer").string() +
+                                  " --headless --connect 127.0.0.1:1 --duration 0.6 2>&1",
+                              code);
+  CAPTURE(out);
+  CHECK(code == 0);
+  CHECK(out.find("retrying") != std::string::npos);
+  CHECK(out.find("received 0 frames") != std::string::npos);
+}
