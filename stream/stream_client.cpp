@@ -121,7 +121,6 @@ struct StreamClient::Impl final : FrameSink {
   std::unique_ptr<FrameDecoder> decoder;
   std::uint64_t generation = 0;  // bumped on every (re)connect/disconnect: stale handlers
   double backoff_s = 0.25;
-  bool active = false;  // connect requested (not Idle)
   std::int64_t rx_time_ns = 0;
   Frame scratch;    // frames of avatars beyond kMaxAvatars
   ClientStatus st;  // the master copy; published by copy
@@ -147,6 +146,7 @@ struct StreamClient::Impl final : FrameSink {
   Recorder recorder;
   std::optional<RecordRequest> record;  // requested and not stopped
   bool record_failed = false;
+  bool record_started = false;  // the file is open (the layout was known)
 
   // Shared with the consumer thread (lock-free).
   std::array<TripleBuffer<Frame>, kMaxAvatars> frames;
@@ -176,6 +176,8 @@ struct StreamClient::Impl final : FrameSink {
   void set_state(ConnectionState s, std::string_view reason, double retry_in = 0.0) {
     st.state = s;
     st.retry_in_s = retry_in;
+    st.retry_at_ns =
+        retry_in > 0.0 ? steady_now_ns() + static_cast<std::int64_t>(retry_in * 1e9) : 0;
     set_text(st.reason, reason);
     publish_status();
   }
@@ -232,7 +234,9 @@ struct StreamClient::Impl final : FrameSink {
       late_threshold_ns = static_cast<std::int64_t>(*mid * 1.5e6);
     }
     recorder.flush_if_due(now);
-    if (recorder.recording() && !recorder.error().empty()) record_error(recorder.error());
+    // A recording that closed itself (a failed write) without stop_recording().
+    if (record && record_started && !record_failed && !recorder.recording())
+      record_error(recorder.error());
     publish_status();
   }
 
@@ -284,7 +288,6 @@ struct StreamClient::Impl final : FrameSink {
     ++generation;
     close_sockets();
     reset_connection_state();
-    active = true;
     if (config.transport == Transport::Udp) return start_udp();
     if (config.port == 0) return set_state(ConnectionState::Error, "TCP port 0 is not valid");
     set_state(ConnectionState::Connecting, "connecting to " + endpoint_text());
@@ -405,7 +408,6 @@ struct StreamClient::Impl final : FrameSink {
     ++generation;
     close_sockets();
     reset_connection_state();
-    active = false;
     set_state(ConnectionState::Idle, "disconnected");
   }
 
@@ -496,6 +498,7 @@ struct StreamClient::Impl final : FrameSink {
       if (!(frame_time > 0.0) && st.median_inter_arrival_ms > 0.5)
         frame_time = snap_frame_time(st.median_inter_arrival_ms * 1e-3);
       if (!recorder.start(r.path, header, frame_time)) return record_error(recorder.error());
+      record_started = true;
       set_text(st.recorder.error, "");
       publish_status();
     }
@@ -509,6 +512,7 @@ struct StreamClient::Impl final : FrameSink {
     set_text(st.recorder.error, "");
     record = std::move(r);
     record_failed = false;
+    record_started = false;
     publish_status();
   }
 

@@ -63,8 +63,9 @@ struct RecorderStatus {
 struct ClientStatus {
   std::uint64_t snapshot = 0;  // increments with every publish
   ConnectionState state = ConnectionState::Idle;
-  FixedText<160> reason{};  // human words: "connection refused", "retrying in 1.0 s", ...
-  double retry_in_s = 0.0;  // Retrying: seconds until the next attempt
+  FixedText<160> reason{};       // human words: "connection refused", "retrying in 1.0 s", ...
+  double retry_in_s = 0.0;       // Retrying: the delay before the next attempt
+  std::int64_t retry_at_ns = 0;  // Retrying: steady clock of the next attempt (countdowns)
   FixedText<128> host{};
   std::uint16_t port = 0;  // UDP bound to port 0: the port the system picked
   Transport transport = Transport::Tcp;

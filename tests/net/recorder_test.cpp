@@ -202,3 +202,34 @@ TEST_CASE("recording a count with no header is refused with a reason") {
   CHECK(back.frame_count == written);
   CHECK(back.skeleton.values_per_frame == 100);
 }
+
+TEST_CASE("recording to a full disk or a missing folder fails with a reason; the stream goes on") {
+  const Clip clip = make_synthetic_clip(180, 20, 1.0 / 120.0);
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 1000;
+  StreamServer server(clip, so);
+  server.start();
+  StreamClient client(client_options(server.port()));
+  for (const char* path : {"/dev/full", "/nonexistent-folder/x.bvh"}) {
+    CAPTURE(path);
+    RecordRequest r;
+    r.path = path;
+    client.start_recording(r);
+    // (The snapshot may still show the previous path's error for a moment.)
+    REQUIRE(wait_status(client, [&](const ClientStatus& s) {
+      return std::string(s.recorder.error.data()).find(path) != std::string::npos;
+    }));
+    const ClientStatus s = client.status();
+    CHECK(!s.recorder.recording);
+    MESSAGE(std::string(s.recorder.error.data()));
+    const std::uint64_t frames = s.total_frames;
+    CHECK(wait_status(client, [&](const ClientStatus& t) { return t.total_frames > frames + 10; }));
+    client.stop_recording();
+  }
+  // A direct Recorder on /dev/full: the header write already fails.
+  Recorder rec;
+  CHECK(!rec.start("/dev/full", clip.skeleton, 0.0));
+  CHECK(rec.error().find("No space") != std::string::npos);
+}
