@@ -194,7 +194,9 @@ struct StreamServer::Impl {
       client_count = clients.size();
       log("client " + c->peer + " connected (" + std::to_string(clients.size()) + " connected)");
       watch(c);
-      if (!started && options.wait_for_client) begin();
+      if (!started && options.wait_for_client &&
+          static_cast<int>(clients.size()) >= options.wait_for_clients)
+        begin();
       if (finished) finish_client(c);
       accept();
     });

@@ -30,6 +30,7 @@ struct ServerOptions {
   int avatars = 1;               // avatar indices 0..N-1, motion offset in time
   std::string avatar_name;       // empty: Avatar00, Avatar01, ...; else NAME (NAME00.. if N>1)
   bool wait_for_client = false;  // hold frame 0 until a TCP client is connected
+  int wait_for_clients = 1;      // ... until this many are (with wait_for_client)
   // After the last frame: close every client once its data is written.
   bool close_when_done = true;
   std::size_t max_pending_bytes = 8 * 1024 * 1024;  // a client further behind is dropped

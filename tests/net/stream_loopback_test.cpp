@@ -123,6 +123,7 @@ TEST_CASE("several clients at once each get every frame; several avatars are tol
   so.rate_hz = 1000;
   so.frames = 300;
   so.wait_for_client = true;
+  so.wait_for_clients = 2;
   std::mutex log_mutex;
   std::vector<std::string> log;
   so.log = [&](const std::string& line) {
@@ -132,33 +133,26 @@ TEST_CASE("several clients at once each get every frame; several avatars are tol
   StreamServer server(clip, so);
   server.start();
   FrameCollector tap_a, tap_b;
-  // The server waits for the first client only: the second may miss the first ticks.
   StreamClient a(client_options(server.port(), &tap_a));
   StreamClient b(client_options(server.port(), &tap_b));
   REQUIRE(server.wait_done(10.0));
-  REQUIRE(wait_until([&] { return tap_a.size() >= 900 && tap_b.size() > 0; }, 5.0));
+  REQUIRE(wait_until([&] { return tap_a.size() >= 900 && tap_b.size() >= 900; }, 10.0));
   const auto retrying = [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; };
   REQUIRE(wait_status(a, retrying));
   REQUIRE(wait_status(b, retrying));
   CHECK(server.clients_accepted() == 2);
   for (auto* tap : {&tap_a, &tap_b}) {
+    // Avatars interleave 0,1,2,0,1,2..., each avatar's motion 100 frames after the last.
     const auto items = tap->items();
-    REQUIRE(!items.empty());
-    // A client gets whole ticks from its first one: avatars interleave 0,1,2,0,1,2...
+    REQUIRE(items.size() == 900);
     std::size_t bad = 0;
-    for (std::size_t i = 0; i < items.size(); ++i)
-      if (items[i].avatar != i % 3) ++bad;
+    for (std::size_t k = 0; k < 300; ++k)
+      for (std::uint32_t av = 0; av < 3; ++av) {
+        const auto& it = items[k * 3 + av];
+        if (it.avatar != av || !same_bits(it.values, clip.frame((k + 100 * av) % 300))) ++bad;
+      }
     CHECK(bad == 0);
-    CHECK(items.size() % 3 == 0);
   }
-  const auto items = tap_a.items();
-  REQUIRE(items.size() == 900);
-  for (std::size_t k = 0; k < 300; ++k)
-    for (std::uint32_t av = 0; av < 3; ++av) {
-      const auto& it = items[k * 3 + av];
-      CHECK(it.avatar == av);
-      CHECK(same_bits(it.values, clip.frame((k + 100 * av) % 300)));
-    }
   REQUIRE(wait_status(a, [](const ClientStatus& s) { return s.avatars[2].frames == 300; }));
   const ClientStatus s = a.status();
   CHECK(std::string(s.avatars[0].name.data()) == "Avatar00");
