@@ -2,7 +2,9 @@
 #include "stream/euler.h"
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
+#include <glm/gtc/constants.hpp>
 
 namespace mocap {
 namespace {
@@ -60,6 +62,32 @@ glm::mat3 euler_to_matrix(EulerOrder order, float a0, float a1, float a2) {
   Axis ax[3];
   axes_of(order, ax);
   return axis_rotation(ax[0], a0) * axis_rotation(ax[1], a1) * axis_rotation(ax[2], a2);
+}
+
+}  // namespace mocap
+
+namespace mocap {
+
+glm::vec3 matrix_to_euler(EulerOrder order, const glm::mat3& m) {
+  Axis ax[3];
+  axes_of(order, ax);
+  const int i = static_cast<int>(ax[0]), j = static_cast<int>(ax[1]), k = static_cast<int>(ax[2]);
+  // Even permutations of XYZ (XYZ, YZX, ZXY) give +sin(b) at row i, column k; odd ones -sin(b).
+  const float s = ((j - i + 3) % 3 == 1) ? 1.0f : -1.0f;
+  auto at = [&](int row, int col) { return m[col][row]; };  // glm is column-major
+  const float sb = std::clamp(s * at(i, k), -1.0f, 1.0f);
+  float a, b, c;
+  if (std::abs(sb) < 0.9999995f) {
+    b = std::asin(sb);
+    a = std::atan2(-s * at(j, k), at(k, k));
+    c = std::atan2(-s * at(i, j), at(i, i));
+  } else {
+    // Gimbal lock: only a +- c is defined; put it all in a.
+    b = sb > 0 ? glm::half_pi<float>() : -glm::half_pi<float>();
+    c = 0.0f;
+    a = std::atan2(s * at(k, j), at(j, j));
+  }
+  return {glm::degrees(a), glm::degrees(b), glm::degrees(c)};
 }
 
 }  // namespace mocap

@@ -30,3 +30,10 @@ glm::mat3 axis_rotation(Axis axis, float degrees);
 glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);
 
 }  // namespace mocap
+
+namespace mocap {
+// The inverse of euler_to_matrix: angles (degrees, channel order) with the middle angle in
+// [-90, 90] and the others in (-180, 180]. At gimbal lock (middle angle +-90) the third
+// angle is set to 0; the matrix still round-trips.
+glm::vec3 matrix_to_euler(EulerOrder order, const glm::mat3& m);
+}  // namespace mocap

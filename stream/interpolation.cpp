@@ -1,0 +1,97 @@
+// Frame interpolation: slerp in quaternion space, written back as Euler angles per joint.
+#include "stream/interpolation.h"
+
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+
+namespace mocap {
+namespace {
+
+glm::quat axis_quat(Axis axis, float degrees) {
+  glm::vec3 v(0.0f);
+  v[static_cast<int>(axis)] = 1.0f;
+  return glm::angleAxis(glm::radians(degrees), v);
+}
+
+// The angle equal to `angle` modulo 360 that is nearest to `reference`.
+float unwrap_near(float angle, float reference) {
+  return angle + 360.0f * std::round((reference - angle) / 360.0f);
+}
+
+float distance3(const glm::vec3& x, const glm::vec3& y) {
+  return std::abs(x[0] - y[0]) + std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]);
+}
+
+}  // namespace
+
+std::string_view to_string(InterpolationMode mode) {
+  return mode == InterpolationMode::Nearest ? "nearest" : "linear";
+}
+
+std::optional<InterpolationMode> parse_interpolation_mode(std::string_view text) {
+  if (text == "nearest") return InterpolationMode::Nearest;
+  if (text == "linear") return InterpolationMode::Linear;
+  return std::nullopt;
+}
+
+glm::quat joint_rotation(const Joint& joint, std::span<const float> values) {
+  glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
+  for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+    const Channel c = joint.channels[k];
+    if (is_rotation(c)) q = q * axis_quat(axis_of(c), values[joint.first_value + k]);
+  }
+  return q;
+}
+
+void interpolate_frame(const Skeleton& skeleton, std::span<const float> a, std::span<const float> b,
+                       float t, InterpolationMode mode, std::span<float> out) {
+  const std::size_t n = skeleton.values_per_frame;
+  if (mode == InterpolationMode::Nearest) {
+    const std::span<const float> src = t < 0.5f ? a : b;
+    for (std::size_t i = 0; i < n; ++i) out[i] = src[i];
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] + (b[i] - a[i]) * t;  // positions, fallback
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    const std::optional<EulerOrder> order = skeleton.rotation_order(j);
+    if (!order) continue;  // no or unusual rotation channels: keep the lerped angles
+    std::size_t slot[3];
+    int found = 0;
+    for (std::size_t k = 0; k < joint.channels.size() && found < 3; ++k)
+      if (is_rotation(joint.channels[k])) slot[found++] = joint.first_value + k;
+    const glm::quat qa = joint_rotation(joint, a), qb = joint_rotation(joint, b);
+    const glm::quat q = glm::slerp(qa, glm::dot(qa, qb) < 0.0f ? -qb : qb, t);
+    const glm::vec3 e = matrix_to_euler(*order, glm::mat3_cast(q));
+    const glm::vec3 lerped(out[slot[0]], out[slot[1]], out[slot[2]]);
+    // The same rotation is also (a0 + 180, 180 - a1, a2 + 180); take the triple nearest to
+    // the lerped angles, each unwrapped by whole turns.
+    glm::vec3 best, other(e[0] + 180.0f, 180.0f - e[1], e[2] + 180.0f);
+    for (int k = 0; k < 3; ++k) {
+      best[k] = unwrap_near(e[k], lerped[k]);
+      other[k] = unwrap_near(other[k], lerped[k]);
+    }
+    if (distance3(other, lerped) < distance3(best, lerped)) best = other;
+    for (int k = 0; k < 3; ++k) out[slot[k]] = best[k];
+  }
+}
+
+void make_root_in_place(const Skeleton& skeleton, std::span<float> values) {
+  for (const Joint& joint : skeleton.joints) {
+    if (joint.parent >= 0) continue;
+    for (std::size_t k = 0; k < joint.channels.size(); ++k)
+      if (joint.channels[k] == Channel::Xposition || joint.channels[k] == Channel::Zposition)
+        values[joint.first_value + k] = 0.0f;
+  }
+}
+
+void interpolate_pose(const Skeleton& skeleton, std::span<const float> a, std::span<const float> b,
+                      float t, InterpolationMode mode, bool root_in_place, std::span<float> scratch,
+                      Pose& pose) {
+  const std::span<float> values = scratch.first(skeleton.values_per_frame);
+  interpolate_frame(skeleton, a, b, t, mode, values);
+  if (root_in_place) make_root_in_place(skeleton, values);
+  evaluate_pose(skeleton, values, pose);
+}
+
+}  // namespace mocap
