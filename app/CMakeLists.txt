@@ -13,3 +13,7 @@ if(MOCAP_SIM_SOURCES)
   add_executable(mocap-stream-sim ${MOCAP_SIM_SOURCES})
   target_link_libraries(mocap-stream-sim PRIVATE mocap_stream mocap_warnings)
 endif()
+
+# Writes the procedural demo clip; its output is checked in as assets/demo.bvh.
+add_executable(mocap-make-demo-clip make_demo_clip.cpp)
+target_link_libraries(mocap-make-demo-clip PRIVATE mocap_stream mocap_warnings)

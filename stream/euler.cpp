@@ -1,8 +1,8 @@
 // Euler orders: names, axes and rotation matrices.
 #include "stream/euler.h"
 
-#include <cctype>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 
@@ -11,7 +11,9 @@ namespace {
 constexpr std::string_view kNames[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"};
 }
 
-std::string_view to_string(EulerOrder order) { return kNames[static_cast<int>(order)]; }
+std::string_view to_string(EulerOrder order) {
+  return kNames[static_cast<int>(order)];
+}
 
 std::optional<EulerOrder> parse_euler_order(std::string_view text) {
   if (text.size() != 3) return std::nullopt;
@@ -43,16 +45,22 @@ glm::mat3 axis_rotation(Axis axis, float degrees) {
   glm::mat3 m(1.0f);
   switch (axis) {
     case Axis::X:
-      m[1][1] = c; m[1][2] = s;
-      m[2][1] = -s; m[2][2] = c;
+      m[1][1] = c;
+      m[1][2] = s;
+      m[2][1] = -s;
+      m[2][2] = c;
       break;
     case Axis::Y:
-      m[0][0] = c; m[0][2] = -s;
-      m[2][0] = s; m[2][2] = c;
+      m[0][0] = c;
+      m[0][2] = -s;
+      m[2][0] = s;
+      m[2][2] = c;
       break;
     case Axis::Z:
-      m[0][0] = c; m[0][1] = s;
-      m[1][0] = -s; m[1][1] = c;
+      m[0][0] = c;
+      m[0][1] = s;
+      m[1][0] = -s;
+      m[1][1] = c;
       break;
   }
   return m;
@@ -88,6 +96,25 @@ glm::vec3 matrix_to_euler(EulerOrder order, const glm::mat3& m) {
     a = std::atan2(s * at(k, j), at(j, j));
   }
   return {glm::degrees(a), glm::degrees(b), glm::degrees(c)};
+}
+
+namespace {
+float unwrap_near(float angle, float reference) {
+  return angle + 360.0f * std::round((reference - angle) / 360.0f);
+}
+float distance3(const glm::vec3& x, const glm::vec3& y) {
+  return std::abs(x[0] - y[0]) + std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]);
+}
+}  // namespace
+
+glm::vec3 matrix_to_euler_near(EulerOrder order, const glm::mat3& m, const glm::vec3& reference) {
+  const glm::vec3 e = matrix_to_euler(order, m);
+  glm::vec3 best, other(e[0] + 180.0f, 180.0f - e[1], e[2] + 180.0f);
+  for (int k = 0; k < 3; ++k) {
+    best[k] = unwrap_near(e[k], reference[k]);
+    other[k] = unwrap_near(other[k], reference[k]);
+  }
+  return distance3(other, reference) < distance3(best, reference) ? other : best;
 }
 
 }  // namespace mocap

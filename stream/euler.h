@@ -36,4 +36,9 @@ namespace mocap {
 // [-90, 90] and the others in (-180, 180]. At gimbal lock (middle angle +-90) the third
 // angle is set to 0; the matrix still round-trips.
 glm::vec3 matrix_to_euler(EulerOrder order, const glm::mat3& m);
+// The same rotation as angles nearest to `reference` (e.g. the previous frame's angles):
+// of the two equivalent triples (a, b, c) and (a + 180, 180 - b, c + 180), each angle
+// unwrapped by whole turns toward the reference, the one closer to it. Keeps curves
+// continuous across +-180 and beyond.
+glm::vec3 matrix_to_euler_near(EulerOrder order, const glm::mat3& m, const glm::vec3& reference);
 }  // namespace mocap

@@ -13,15 +13,6 @@ glm::quat axis_quat(Axis axis, float degrees) {
   return glm::angleAxis(glm::radians(degrees), v);
 }
 
-// The angle equal to `angle` modulo 360 that is nearest to `reference`.
-float unwrap_near(float angle, float reference) {
-  return angle + 360.0f * std::round((reference - angle) / 360.0f);
-}
-
-float distance3(const glm::vec3& x, const glm::vec3& y) {
-  return std::abs(x[0] - y[0]) + std::abs(x[1] - y[1]) + std::abs(x[2] - y[2]);
-}
-
 }  // namespace
 
 std::string_view to_string(InterpolationMode mode) {
@@ -62,16 +53,8 @@ void interpolate_frame(const Skeleton& skeleton, std::span<const float> a, std::
       if (is_rotation(joint.channels[k])) slot[found++] = joint.first_value + k;
     const glm::quat qa = joint_rotation(joint, a), qb = joint_rotation(joint, b);
     const glm::quat q = glm::slerp(qa, glm::dot(qa, qb) < 0.0f ? -qb : qb, t);
-    const glm::vec3 e = matrix_to_euler(*order, glm::mat3_cast(q));
     const glm::vec3 lerped(out[slot[0]], out[slot[1]], out[slot[2]]);
-    // The same rotation is also (a0 + 180, 180 - a1, a2 + 180); take the triple nearest to
-    // the lerped angles, each unwrapped by whole turns.
-    glm::vec3 best, other(e[0] + 180.0f, 180.0f - e[1], e[2] + 180.0f);
-    for (int k = 0; k < 3; ++k) {
-      best[k] = unwrap_near(e[k], lerped[k]);
-      other[k] = unwrap_near(other[k], lerped[k]);
-    }
-    if (distance3(other, lerped) < distance3(best, lerped)) best = other;
+    const glm::vec3 best = matrix_to_euler_near(*order, glm::mat3_cast(q), lerped);
     for (int k = 0; k < 3; ++k) out[slot[k]] = best[k];
   }
 }

@@ -31,7 +31,7 @@ if(MOCAP_BUILD_TESTS)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endfunction()
 
-  mocap_test_suite(mocap_unit_tests unit unit)
+  mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer)
