@@ -1,0 +1,177 @@
+// Sensor health on synthetic 354-value streams: one frozen bone and one jumping bone are
+// flagged with their sensor IDs; a whole-body freeze, a 180-degree wrap, bursty delivery
+// and a pause flag nothing.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "stream/bvh_reader.h"
+#include "stream/sensor_health.h"
+#include "test_support.h"
+
+using namespace mocap;
+
+namespace {
+
+constexpr double kRate = 60.0;
+
+// A body in gentle motion: every bone's three angles follow slow sines (< 100 deg/s).
+struct SyntheticStream {
+  StreamLayout layout{NeuronVariant::AxisNeuron, true, false, EulerOrder::YXZ};
+  Skeleton skeleton = neuron_skeleton(layout);
+  std::vector<float> values = std::vector<float>(layout.value_count(), 0.0f);
+
+  std::size_t rotation(std::size_t bone) const { return skeleton.joints[bone].first_value + 3; }
+  void at(double t) {
+    for (std::size_t b = 0; b < kNeuronBoneCount; ++b)
+      for (int k = 0; k < 3; ++k)
+        values[rotation(b) + k] =
+            static_cast<float>(20.0 * std::sin(2.0 * M_PI * 0.5 * t + 0.3 * b + 1.1 * k));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("one frozen bone and one jumping bone are flagged, with their sensor IDs") {
+  SyntheticStream s;
+  SensorHealth health(s.layout);
+  const std::size_t frozen = 21;  // RightHandIndex1, sensor 0x27
+  const std::size_t jumping = 5;  // LeftLeg, sensor 0x06
+  const std::size_t head = 12;    // turns through +-180 continuously: no jump
+  std::vector<float> frozen_angles(3);
+  for (int i = 0; i <= static_cast<int>(2.5 * kRate); ++i) {
+    const double t = i / kRate;
+    s.at(t);
+    if (t < 0.5) {
+      for (int k = 0; k < 3; ++k) frozen_angles[k] = s.values[s.rotation(frozen) + k];
+    } else {
+      for (int k = 0; k < 3; ++k) s.values[s.rotation(frozen) + k] = frozen_angles[k];
+    }
+    if (i == static_cast<int>(2.0 * kRate)) s.values[s.rotation(jumping) + 1] += 90.0f;
+    // The head yaws at 60 deg/s from 150 degrees, so its value wraps to -180 and on.
+    float yaw = static_cast<float>(150.0 + 60.0 * t);
+    if (yaw > 180.0f) yaw -= 360.0f;
+    s.values[s.rotation(head)] = yaw;
+    REQUIRE(health.feed(s.values, 100.0 + t));
+    if (i == static_cast<int>(2.0 * kRate)) CHECK(health.angular_speed(jumping) > 1500.0f);
+    if (t < 1.4) CHECK(health.flagged().empty());  // not yet frozen for a whole second
+  }
+  const auto flagged = health.flagged();
+  REQUIRE(flagged.size() == 2);
+  CHECK(flagged[0] == jumping);
+  CHECK(flagged[1] == frozen);
+  CHECK(health.state(frozen) == BoneHealth::Frozen);
+  CHECK(health.since(frozen) == doctest::Approx(100.0 + 29 / kRate).epsilon(1e-6));  // last change
+  CHECK(health.state(jumping) == BoneHealth::Jump);
+  CHECK(health.since(jumping) == doctest::Approx(102.0).epsilon(1e-4));
+  CHECK(health.label(frozen) == "0x27");
+  CHECK(health.label(jumping) == "0x06");
+  CHECK(health.label(20) == "RightInHandIndex");  // no sensor: named
+  CHECK(health.state(head) == BoneHealth::Ok);
+  CHECK(to_string(health.state(frozen)) == "frozen");
+
+  // The jump is held for a second, then clears; the frozen bone recovers when it moves.
+  for (int i = 1; i <= 90; ++i) {
+    const double t = 2.5 + i / kRate;
+    s.at(t);
+    health.feed(s.values, 100.0 + t);
+  }
+  CHECK(health.flagged().empty());
+}
+
+TEST_CASE("a whole-body freeze (operator still, stream paused) flags nothing") {
+  SyntheticStream s;
+  SensorHealth health(s.layout);
+  double t = 0;
+  for (int i = 0; i < 60; ++i, t += 1 / kRate) {
+    s.at(t);
+    health.feed(s.values, t);
+  }
+  // The sender keeps sending the same frame for three seconds.
+  for (int i = 0; i < 180; ++i, t += 1 / kRate) {
+    health.feed(s.values, t);
+    CHECK(health.flagged().empty());
+  }
+  // Then nothing arrives for 5 s, and the body resumes elsewhere: a pause, not a jump.
+  t += 5.0;
+  s.at(t);
+  for (int i = 0; i < 60; ++i, t += 1 / kRate) {
+    s.at(t);
+    health.feed(s.values, t);
+    CHECK(health.flagged().empty());
+  }
+}
+
+TEST_CASE("bursty delivery (two frames with one receive time) is no jump") {
+  SyntheticStream s;
+  SensorHealth health(s.layout);
+  for (int i = 0; i < 240; ++i) {
+    const double sent = i / kRate;
+    const double received = (i / 2) * 2 / kRate + 0.001 * (i % 2);  // pairs, 1 ms apart
+    s.at(sent);
+    health.feed(s.values, received);
+    CHECK(health.flagged().empty());
+  }
+}
+
+TEST_CASE("wrong value counts and a backward clock are handled") {
+  SyntheticStream s;
+  SensorHealth health(s.layout);
+  std::vector<float> short_frame(180, 0.0f);
+  CHECK_FALSE(health.feed(short_frame, 0.0));
+  s.at(0);
+  CHECK(health.feed(s.values, 10.0));
+  s.at(0.5);
+  CHECK(health.feed(s.values, 9.0));  // clock went back: history restarts, no false jump
+  CHECK(health.flagged().empty());
+
+  // A 180-value layout with ZXY order: the rotation channels are found per layout.
+  SensorHealth plain({NeuronVariant::AxisStudio, false, false, EulerOrder::ZXY});
+  std::vector<float> v(180, 0.0f);
+  for (int i = 0; i < 10; ++i) CHECK(plain.feed(v, i / kRate));  // warm-up: the frame rate
+  v[3 + 3 * 13] = 100.0f;  // bone 13: one frame later, +100 deg = 6000 deg/s
+  CHECK(plain.feed(v, 10 / kRate));
+  REQUIRE(plain.flagged().size() == 1);
+  CHECK(plain.flagged()[0] == 13);
+  CHECK(plain.label(13) == "0x08");
+  CHECK(plain.label(11) == "Neck1");
+}
+
+TEST_CASE("real recordings: exactly their recorded glitches are flagged, nothing freezes") {
+  if (!mocap::test::have_shared_data()) return;
+  // The discontinuities found by looking at the values (e.g. pn-354-saluting frame 35:
+  // RightHandIndex1 Zrotation 91.8 -> 14.1 in one frame). Smooth fast moves stay under
+  // 1500 deg/s in all of them.
+  struct Expected {
+    const char* name;
+    std::vector<std::size_t> jumping;
+  };
+  const Expected files[] = {
+      {"pn-354-209f.bvh", {2, 3, 41}},       {"pn-354-boxing-176f.bvh", {15, 38, 39}},
+      {"pn-354-saluting.bvh", {21, 22, 23}}, {"pn-354-sitting-down.bvh", {}},
+      {"pn-180-crlf-2156f.bvh", {}},
+  };
+  for (const Expected& file : files) {
+    CAPTURE(file.name);
+    const Clip clip = read_bvh_file(mocap::test::shared_data_dir() / "bvh" / file.name);
+    const auto match = recognize_neuron(clip.skeleton);
+    REQUIRE(match.has_value());
+    SensorHealth health(match->layout);
+    std::vector<std::size_t> jumped;
+    std::size_t frozen = 0;
+    for (std::size_t f = 0; f < clip.frame_count; ++f) {
+      REQUIRE(health.feed(clip.frame(f), static_cast<double>(f) * clip.frame_time));
+      for (std::size_t b : health.flagged()) {
+        if (health.state(b) == BoneHealth::Frozen) ++frozen;
+        if (health.state(b) == BoneHealth::Jump &&
+            std::find(jumped.begin(), jumped.end(), b) == jumped.end())
+          jumped.push_back(b);
+      }
+    }
+    std::sort(jumped.begin(), jumped.end());
+    CHECK(jumped == file.jumping);
+    CHECK(frozen == 0);
+  }
+}
