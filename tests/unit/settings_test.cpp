@@ -1,0 +1,172 @@
+// Settings: round trip through the file, tolerance of corrupt files, recent files, the
+// config directory, atomic save.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "stream/settings.h"
+#include "test_support.h"
+
+using namespace mocap;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = mocap::test::output_dir() / "settings" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+}  // namespace
+
+TEST_CASE("every setting survives a save and a load") {
+  const fs::path path = fresh_dir("roundtrip") / "sub" / "settings.ini";  // directory created
+  Settings s;
+  s.host = "192.168.1.20";
+  s.port = 7002;
+  s.protocol = Protocol::Udp;
+  s.rotation_order = EulerOrder::ZXY;
+  s.variant = NeuronVariant::AxisStudio;
+  s.overlay = "sensor";
+  s.overlay_parts = "hands";
+  s.units = "m";
+  s.panels = {"connection", "bones", "curves"};
+  s.playback_speed = 0.25;
+  s.loop = false;
+  s.interpolation = InterpolationMode::Nearest;
+  add_recent_file(s, "/data/a.bvh");
+  add_recent_file(s, "/data/with = sign and spaces.bvh");
+  std::string error;
+  REQUIRE(save_settings(s, path, &error));
+  CHECK(error.empty());
+  const SettingsLoad loaded = load_settings(path);
+  CHECK(loaded.found);
+  CHECK(loaded.warnings.empty());
+  CHECK(loaded.settings == s);
+  CHECK(loaded.settings.recent_files[0] == "/data/with = sign and spaces.bvh");
+  // No temporary file is left beside it.
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(path.parent_path())) files += e.is_regular_file();
+  CHECK(files == 1);
+  // Saving again replaces the file.
+  s.port = 9000;
+  REQUIRE(save_settings(s, path));
+  CHECK(load_settings(path).settings.port == 9000);
+}
+
+TEST_CASE("a missing file gives defaults without a warning") {
+  const SettingsLoad loaded = load_settings(fresh_dir("missing") / "settings.ini");
+  CHECK_FALSE(loaded.found);
+  CHECK(loaded.warnings.empty());
+  CHECK(loaded.settings == Settings{});
+}
+
+TEST_CASE("a corrupt file keeps the defaults for what is bad and warns per line") {
+  const fs::path path = fresh_dir("corrupt") / "settings.ini";
+  write_text(path,
+             "# comment\n"
+             "host = example.org\n"
+             "port = 99999\n"               // 3: out of range
+             "this line has no equals\n"    // 4
+             "protocol = carrier-pigeon\n"  // 5
+             "rotation_order = yxz\n"
+             "future_key = 1\n"         // 7: unknown
+             "playback_speed = fast\n"  // 8
+             "loop = false\r\n"         // CRLF is fine
+             "recent.0 = /b.bvh\n"
+             "recent.3 = /a.bvh\n"
+             "recent.1 = /b.bvh\n"      // duplicate: dropped
+             "recent.99 = /c.bvh\n"     // 13: beyond the maximum
+             "\xff\xfe garbage \x01\n"  // 14: binary junk
+             "units =\n");              // 15: empty value
+  const SettingsLoad loaded = load_settings(path);
+  CHECK(loaded.found);
+  const Settings& s = loaded.settings;
+  CHECK(s.host == "example.org");
+  CHECK(s.port == 7001);
+  CHECK(s.protocol == Protocol::Tcp);
+  CHECK(s.rotation_order == EulerOrder::YXZ);
+  CHECK(s.playback_speed == 1.0);
+  CHECK(s.loop == false);
+  CHECK(s.units == "cm");
+  REQUIRE(s.recent_files.size() == 2);
+  CHECK(s.recent_files[0] == "/b.bvh");
+  CHECK(s.recent_files[1] == "/a.bvh");
+  REQUIRE(loaded.warnings.size() == 8);
+  CHECK(loaded.warnings[0].find("settings.ini:3:") == 0);
+  CHECK(loaded.warnings[1].find("settings.ini:4:") == 0);
+  CHECK(loaded.warnings[2].find("settings.ini:5:") == 0);
+  CHECK(loaded.warnings[3].find("settings.ini:7: unknown key") == 0);
+  CHECK(loaded.warnings[4].find("settings.ini:8:") == 0);
+  CHECK(loaded.warnings[5].find("settings.ini:13:") == 0);
+  CHECK(loaded.warnings[6].find("settings.ini:14:") == 0);
+  CHECK(loaded.warnings[7].find("settings.ini:15:") == 0);
+}
+
+TEST_CASE("an empty or binary file, or a directory in its place, still loads defaults") {
+  const fs::path dir = fresh_dir("odd");
+  write_text(dir / "empty.ini", "");
+  CHECK(load_settings(dir / "empty.ini").settings == Settings{});
+  std::string junk(4096, '\0');
+  for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<char>(i * 37 % 256);
+  write_text(dir / "junk.ini", junk);
+  const SettingsLoad loaded = load_settings(dir / "junk.ini");
+  CHECK(loaded.settings == Settings{});
+  CHECK_FALSE(loaded.warnings.empty());
+  fs::create_directories(dir / "adir.ini");
+  const SettingsLoad from_dir = load_settings(dir / "adir.ini");
+  CHECK(from_dir.settings == Settings{});
+}
+
+TEST_CASE("saving where it cannot reports an error and leaves nothing behind") {
+  const fs::path dir = fresh_dir("unwritable");
+  write_text(dir / "a-file", "x");
+  std::string error;
+  CHECK_FALSE(save_settings(Settings{}, dir / "a-file" / "settings.ini", &error));
+  CHECK(error.find("a-file") != std::string::npos);
+  fs::create_directories(dir / "target-is-dir" / "inside");
+  CHECK_FALSE(save_settings(Settings{}, dir / "target-is-dir", &error));
+  int files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  CHECK(files == 1);  // only a-file: the temporary was removed
+}
+
+TEST_CASE("recent files: most recent first, deduplicated, at most ten") {
+  Settings s;
+  for (int i = 0; i < 15; ++i) add_recent_file(s, "/f" + std::to_string(i) + ".bvh");
+  REQUIRE(s.recent_files.size() == 10);
+  CHECK(s.recent_files.front() == "/f14.bvh");
+  CHECK(s.recent_files.back() == "/f5.bvh");
+  add_recent_file(s, "/f9.bvh");
+  CHECK(s.recent_files.size() == 10);
+  CHECK(s.recent_files.front() == "/f9.bvh");
+  CHECK(std::count(s.recent_files.begin(), s.recent_files.end(), "/f9.bvh") == 1);
+  add_recent_file(s, "");
+  CHECK(s.recent_files.front() == "/f9.bvh");
+}
+
+TEST_CASE("the config directory follows XDG_CONFIG_HOME, else HOME") {
+  const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* old_home = std::getenv("HOME");
+  const std::string saved_xdg = old_xdg ? old_xdg : "", saved_home = old_home ? old_home : "";
+  setenv("XDG_CONFIG_HOME", "/tmp/xdg-test", 1);
+  CHECK(config_dir() == fs::path("/tmp/xdg-test/mocap-viewer"));
+  CHECK(default_settings_path() == fs::path("/tmp/xdg-test/mocap-viewer/settings.ini"));
+  CHECK(imgui_ini_path() == fs::path("/tmp/xdg-test/mocap-viewer/imgui.ini"));
+  setenv("XDG_CONFIG_HOME", "relative/ignored", 1);  // the XDG spec: must be absolute
+  setenv("HOME", "/home/someone", 1);
+  CHECK(config_dir() == fs::path("/home/someone/.config/mocap-viewer"));
+  unsetenv("XDG_CONFIG_HOME");
+  CHECK(config_dir() == fs::path("/home/someone/.config/mocap-viewer"));
+  if (old_xdg) setenv("XDG_CONFIG_HOME", saved_xdg.c_str(), 1);
+  if (old_home)
+    setenv("HOME", saved_home.c_str(), 1);
+  else
+    unsetenv("HOME");
+}
