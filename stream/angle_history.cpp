@@ -60,6 +60,14 @@ std::array<float, 2> AngleHistory::range() const {
   return {lo, hi};
 }
 
+std::array<float, 3> joint_rotation_angles(const Joint& joint, std::span<const float> values) {
+  std::array<float, 3> out{};
+  int n = 0;
+  for (std::size_t k = 0; k < joint.channels.size() && n < 3; ++k)
+    if (is_rotation(joint.channels[k])) out[n++] = values[joint.first_value + k];
+  return out;
+}
+
 std::optional<ClipCurves> extract_rotation_curves(const Clip& clip, std::size_t joint,
                                                   bool unwrap) {
   if (joint >= clip.skeleton.joints.size()) return std::nullopt;

@@ -53,6 +53,10 @@ class AngleHistory {
   double window_;
 };
 
+// A joint's rotation channel values (up to three, in its channel order; the rest 0) from one
+// frame's values: what a live curve pushes each frame for the selected bone.
+std::array<float, 3> joint_rotation_angles(const Joint& joint, std::span<const float> values);
+
 // A bone's rotation channels over a whole clip: `angles[f]` in the joint's channel order
 // (a joint with fewer than three rotation channels leaves the rest 0), and their labels
 // ("Yrotation", ...). With `unwrap`, each curve is made continuous across +-180.

@@ -1,6 +1,7 @@
 // Frame interpolation: slerp in quaternion space, written back as Euler angles per joint.
 #include "stream/interpolation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 
@@ -75,6 +76,18 @@ void interpolate_pose(const Skeleton& skeleton, std::span<const float> a, std::s
   interpolate_frame(skeleton, a, b, t, mode, values);
   if (root_in_place) make_root_in_place(skeleton, values);
   evaluate_pose(skeleton, values, pose);
+}
+
+void clip_pose_at(const Clip& clip, const PlaybackClock& clock, InterpolationMode mode,
+                  bool root_in_place, std::span<float> scratch, Pose& pose) {
+  if (clip.frame_count == 0) {
+    evaluate_pose(clip.skeleton, {}, pose);
+    return;
+  }
+  const std::size_t last = clip.frame_count - 1;
+  const std::size_t a = std::min(clock.frame(), last), b = std::min(clock.next_frame(), last);
+  interpolate_pose(clip.skeleton, clip.frame(a), clip.frame(b),
+                   static_cast<float>(clock.fraction()), mode, root_in_place, scratch, pose);
 }
 
 }  // namespace mocap

@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 
+#include "stream/playback_clock.h"
 #include "stream/pose.h"
 #include "stream/skeleton.h"
 
@@ -38,5 +39,10 @@ void make_root_in_place(const Skeleton& skeleton, std::span<float> values);
 void interpolate_pose(const Skeleton& skeleton, std::span<const float> a, std::span<const float> b,
                       float t, InterpolationMode mode, bool root_in_place, std::span<float> scratch,
                       Pose& pose);
+
+// The pose of `clip` at the clock's position: frame() blended toward next_frame() by
+// fraction() (the render loop's one call for playback). The clock must be set to this clip.
+void clip_pose_at(const Clip& clip, const PlaybackClock& clock, InterpolationMode mode,
+                  bool root_in_place, std::span<float> scratch, Pose& pose);
 
 }  // namespace mocap

@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "stream/frame.h"
 #include "stream/neuron_skeleton.h"
 
 namespace mocap {
@@ -39,6 +40,10 @@ class SensorHealth {
   // One received frame: its values (layout.value_count() of them; other counts are ignored
   // and return false) and its receive time in seconds on a steady clock.
   bool feed(std::span<const float> values, double receive_time_seconds);
+  // A decoded live frame, at its receive_time_ns.
+  bool feed(const Frame& frame) {
+    return feed(frame.view(), static_cast<double>(frame.receive_time_ns) * 1e-9);
+  }
 
   BoneHealth state(std::size_t bone) const { return bones_[bone].state; }
   // When the current state began: for Frozen, the time of the last change; for Jump, the

@@ -70,3 +70,14 @@ TEST_CASE("a clip's rotation curves come out per frame in the joint's channel or
   CHECK(smooth->angles[1][0] == 185.0f);
   CHECK(smooth->angles[2][0] == 195.0f);
 }
+
+TEST_CASE("joint_rotation_angles picks a joint's rotation channels out of a frame") {
+  Skeleton s;
+  s.add_joint("Root", -1, {0, 0, 0},
+              {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation,
+               Channel::Xrotation, Channel::Yrotation});
+  s.add_joint("Hinge", 0, {1, 0, 0}, {Channel::Xrotation});
+  const std::vector<float> values = {1, 2, 3, 10, 20, 30, 45};
+  CHECK(joint_rotation_angles(s.joints[0], values) == std::array<float, 3>{10, 20, 30});
+  CHECK(joint_rotation_angles(s.joints[1], values) == std::array<float, 3>{45, 0, 0});
+}

@@ -1,13 +1,16 @@
 // matrix_to_euler round trips, slerped in-between frames, nearest mode, root in place.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <glm/gtc/quaternion.hpp>
 #include <random>
 #include <vector>
 
+#include "stream/bvh_reader.h"
 #include "stream/euler.h"
 #include "stream/interpolation.h"
 #include "stream/neuron_skeleton.h"
+#include "test_support.h"
 
 using namespace mocap;
 
@@ -110,4 +113,58 @@ TEST_CASE("root in place zeroes the root's X and Z, keeps its height; the pose f
   CHECK(pose.joint_position(0).y == doctest::Approx(101));
   CHECK(pose.joint_position(0).z == doctest::Approx(0));
   CHECK(pose.joint_position(2).y == doctest::Approx(101 - 48));  // the leg follows
+}
+
+TEST_CASE("clip_pose_at follows the clock, blending the last frame back to the first") {
+  Skeleton s;
+  s.add_joint("Root", -1, {0, 0, 0}, {Channel::Xposition, Channel::Yposition, Channel::Zposition});
+  Clip clip;
+  clip.skeleton = s;
+  clip.frame_count = 4;
+  clip.frame_time = 0.1;
+  clip.values = {0, 0, 0, 10, 0, 0, 20, 0, 0, 30, 0, 0};
+  PlaybackClock clock(clip.frame_count, clip.frame_time);
+  std::vector<float> scratch(3);
+  Pose pose(s);
+  clock.seek_time(0.15);
+  clip_pose_at(clip, clock, InterpolationMode::Linear, false, scratch, pose);
+  CHECK(pose.joint_position(0).x == doctest::Approx(15));
+  clock.seek_frame(3);
+  clock.play();
+  clock.advance(0.05);  // half way from the last frame back to the first (looping)
+  clip_pose_at(clip, clock, InterpolationMode::Linear, false, scratch, pose);
+  CHECK(pose.joint_position(0).x == doctest::Approx(15));
+  clip_pose_at(clip, clock, InterpolationMode::Nearest, false, scratch, pose);
+  CHECK(pose.joint_position(0).x == doctest::Approx(0));
+}
+
+TEST_CASE("on a real 60 Hz recording, slerping frames f and f+2 predicts frame f+1") {
+  if (!mocap::test::have_shared_data()) return;
+  const Clip clip =
+      read_bvh_file(mocap::test::shared_data_dir() / "bvh" / "pn-354-sitting-down.bvh");
+  const Skeleton& s = clip.skeleton;
+  Pose truth(s), guess(s), nearest(s);
+  std::vector<float> scratch(s.values_per_frame);
+  double linear_error = 0, nearest_error = 0, worst = 0;
+  std::size_t samples = 0;
+  for (std::size_t f = 0; f + 2 < clip.frame_count; ++f) {
+    evaluate_pose(s, clip.frame(f + 1), truth);
+    interpolate_pose(s, clip.frame(f), clip.frame(f + 2), 0.5f, InterpolationMode::Linear, false,
+                     scratch, guess);
+    interpolate_pose(s, clip.frame(f), clip.frame(f + 2), 0.5f, InterpolationMode::Nearest, false,
+                     scratch, nearest);
+    for (std::size_t j = 0; j < s.joints.size(); ++j) {
+      const double e = glm::length(guess.joint_position(j) - truth.joint_position(j));
+      linear_error += e;
+      worst = std::max(worst, e);
+      nearest_error += glm::length(nearest.joint_position(j) - truth.joint_position(j));
+      ++samples;
+    }
+  }
+  linear_error /= samples;
+  nearest_error /= samples;
+  MESSAGE("mean joint error: linear " << linear_error << " cm, nearest " << nearest_error
+                                      << " cm; worst linear " << worst << " cm");
+  CHECK(linear_error < 0.2);
+  CHECK(linear_error < 0.5 * nearest_error);
 }

@@ -175,3 +175,18 @@ TEST_CASE("real recordings: exactly their recorded glitches are flagged, nothing
     CHECK(frozen == 0);
   }
 }
+
+TEST_CASE("a decoded Frame feeds at its receive time") {
+  const StreamLayout layout{NeuronVariant::AxisNeuron, false, false, EulerOrder::YXZ};
+  SensorHealth health(layout);
+  Frame frame;
+  frame.value_count = static_cast<std::uint32_t>(layout.value_count());
+  for (int i = 0; i < 20; ++i) {
+    frame.receive_time_ns = 1'000'000'000LL + i * 16'666'667LL;
+    frame.values[3 + 3 * 16] = i < 19 ? 0.0f : 120.0f;  // RightHand: a 120-degree leap
+    CHECK(health.feed(frame));
+  }
+  REQUIRE(health.flagged().size() == 1);
+  CHECK(health.label(health.flagged()[0]) == "0x0B");
+  CHECK(health.since(16) == doctest::Approx(1.0 + 19 * 0.016666667).epsilon(1e-6));
+}
