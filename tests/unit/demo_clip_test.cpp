@@ -93,6 +93,25 @@ TEST_CASE("no joint sinks below the ground and a foot is always on it") {
   CHECK(highest_lift > 8.0f);      // and the other one really steps
 }
 
+TEST_CASE("a foot on the ground stays where it is (no skating)") {
+  const ClipPoses& d = demo();
+  for (int foot : {3, 6}) {
+    CAPTURE(foot);
+    glm::vec3 lo(1e9f), hi(-1e9f);
+    int down = 0;
+    for (const Pose& pose : d.poses) {
+      const glm::vec3 p = pose.joint_position(foot);
+      if (p.y > 2.5f) continue;  // the ankle of a flat foot is 1.8 cm above the toes' floor
+      ++down;
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    CHECK(down > 100);
+    CHECK(hi.x - lo.x < 2.0f);
+    CHECK(hi.z - lo.z < 2.0f);
+  }
+}
+
 TEST_CASE("hands and fingers never enter the torso") {
   const ClipPoses& d = demo();
   const Skeleton& s = d.clip.skeleton;
