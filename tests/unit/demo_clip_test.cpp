@@ -244,3 +244,30 @@ TEST_CASE("assets/demo.bvh is embedded and is exactly what the generator writes"
   CHECK(clip.values == demo().clip.values);
   CHECK(embedded.size() < 1'500'000u);
 }
+
+TEST_CASE("the demo in any layout and rotation order is the same motion") {
+  const ClipPoses& d = demo();
+  for (EulerOrder order : kAllEulerOrders) {
+    for (const StreamLayout layout :
+         {StreamLayout{NeuronVariant::AxisNeuron, false, false, order},
+          StreamLayout{NeuronVariant::AxisNeuron, true, true, order},
+          StreamLayout{NeuronVariant::AxisStudio, true, false, order}}) {
+      CAPTURE(to_string(order));
+      CAPTURE(describe(layout));
+      const Clip other = make_demo_clip(8.0, 60.0, layout);
+      REQUIRE(other.frame_count == d.clip.frame_count);
+      Pose pose(other.skeleton);
+      const std::size_t first = layout.reference ? 1 : 0;
+      float worst = 0;
+      for (std::size_t f = 0; f < other.frame_count; f += 7) {
+        evaluate_pose(other.skeleton, other.frame(f), pose);
+        for (std::size_t b = 0; b < kNeuronBoneCount; ++b)
+          worst = std::max(
+              worst, glm::length(pose.joint_position(first + b) - d.poses[f].joint_position(b)));
+      }
+      // cm: only the 4-decimal rounding differs. Axis Studio hangs the shoulders one spine
+      // bone lower, so the breathing of that bone does not reach its arms.
+      CHECK(worst < (layout.variant == NeuronVariant::AxisNeuron ? 0.05f : 1.5f));
+    }
+  }
+}
