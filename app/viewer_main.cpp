@@ -22,16 +22,17 @@ int main(int argc, char** argv) {
   cli.add_flag("--demo", o.demo, "start the built-in sender with the demo clip and connect to it");
   cli.add_option("--record", o.record, "record every received frame to OUT.bvh");
   cli.add_option("--duration", o.duration, "headless live runs: stop after S seconds");
-  cli.add_flag("--headless", o.headless, "render offscreen through OSMesa (no window)");
+  cli.add_flag("--headless", o.headless,
+               "render offscreen through OSMesa (no window, no X server); with --screenshot");
   cli.add_option("--screenshot", o.screenshot, "render to OUT.png and exit");
   cli.add_option_function<std::string>(
-         "--size",
-         [&](const std::string& s) {
-           if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 ||
-               o.height <= 0 || o.width > 16384 || o.height > 16384)
-             throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
-         },
-         "image or window size WxH (default 1280x720)");
+      "--size",
+      [&](const std::string& s) {
+        if (std::sscanf(s.c_str(), "%dx%d", &o.width, &o.height) != 2 || o.width <= 0 ||
+            o.height <= 0 || o.width > 16384 || o.height > 16384)
+          throw CLI::ValidationError("--size", "expected WxH, e.g. 1280x720");
+      },
+      "image or window size WxH (default 1280x720)");
   cli.add_option("--frame", o.frame, "frame to show or start playback at");
   cli.add_option("--camera", o.camera, "front|side|top|left-hand|right-hand|follow")
       ->check(CLI::IsMember({"front", "side", "top", "left-hand", "right-hand", "follow"}));
@@ -39,7 +40,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sensor", "id", "name", "none"}));
   cli.add_option("--overlay-parts", o.overlay_parts, "which labels: all|body|hands")
       ->check(CLI::IsMember({"all", "body", "hands"}));
-  cli.add_option("--panels", o.panels, "panels to show, comma-separated (or all, none)");
+  cli.add_option("--panels", o.panels,
+                 "panels: comma list of connection,settings,bones,status,help, or all, none "
+                 "(default: none in a --screenshot, all but help in a window)");
   cli.add_option("--order", o.order, "rotation order of the live stream (default YXZ)")
       ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, CLI::ignore_case));
   cli.add_option("--variant", o.variant, "skeleton names of the live stream")

@@ -1,0 +1,129 @@
+// The label overlay: sensor ID / bone ID / name beside each joint, projected every frame and
+// placed greedily so labels do not pile up (try offsets around the joint, then farther ones
+// with a leader line, else skip).
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <glm/vec4.hpp>
+
+#include "viewer/viewer.h"
+
+namespace mocap::viewer {
+namespace {
+
+bool overlaps(const ImVec4& a, const ImVec4& b) {
+  return a.x < b.z && b.x < a.z && a.y < b.w && b.y < a.w;
+}
+
+ImU32 label_colour(Side side, bool selected) {
+  if (selected) return IM_COL32(255, 225, 60, 255);
+  switch (side) {
+    case Side::Left:
+      return IM_COL32(150, 200, 255, 255);
+    case Side::Right:
+      return IM_COL32(255, 180, 140, 255);
+    case Side::Centre:
+      break;
+  }
+  return IM_COL32(235, 235, 235, 255);
+}
+
+}  // namespace
+
+void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
+  if (settings_.overlay == OverlayMode::None) return;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  label_items_.clear();
+  placed_rects_.clear();
+
+  for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
+    const Avatar& av = scene.avatars[a];
+    for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j) {
+      const JointInfo& ji = av.joints[j];
+      if (ji.hidden) continue;
+      const glm::vec4 clip = view_proj * glm::vec4(av.joint_position(j), 1.0f);
+      if (clip.w <= 1e-4f) continue;
+      const ImVec2 p((clip.x / clip.w * 0.5f + 0.5f) * display.x,
+                     (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * display.y);
+      if (p.x < -50 || p.y < -50 || p.x > display.x + 50 || p.y > display.y + 50) continue;
+      // Every joint on screen keeps a small keep-out square, so no label hides a joint.
+      placed_rects_.push_back(ImVec4(p.x - 3, p.y - 3, p.x + 3, p.y + 3));
+      if (ji.finger ? !settings_.overlay_hands : !settings_.overlay_body) continue;
+      const bool selected = static_cast<int>(a) == scene.selected_avatar &&
+                            static_cast<int>(j) == scene.selected_joint;
+      LabelItem item{p, nullptr, label_colour(ji.side, selected), selected ? 0 : 1, false};
+      switch (settings_.overlay) {
+        case OverlayMode::Sensor:
+          item.text = ji.sensor_label.c_str();
+          if (!ji.sensor_id) {  // no sensor on this bone: a dim "-", placed last, never a leader
+            item.dim = true;
+            item.priority = selected ? 0 : 2;
+            item.colour = IM_COL32(150, 150, 150, 170);
+          }
+          break;
+        case OverlayMode::Id:
+          item.text = ji.id_label.c_str();
+          break;
+        case OverlayMode::Name:
+          item.text = ji.short_name.c_str();
+          break;
+        case OverlayMode::None:
+          break;
+      }
+      if (settings_.overlay == OverlayMode::Name && av.neuron)
+        item.text = av.skeleton.joints[j].name.c_str();
+      label_items_.push_back(item);
+    }
+  }
+  std::stable_sort(label_items_.begin(), label_items_.end(),
+                   [](const LabelItem& x, const LabelItem& y) { return x.priority < y.priority; });
+
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const float pad = 2.0f;
+  for (const LabelItem& item : label_items_) {
+    const ImVec2 size = ImGui::CalcTextSize(item.text);
+    const float w = size.x + 2 * pad, h = size.y + 2 * pad;
+    const ImVec2 p = item.anchor;
+    // Candidate top-left corners: beside, above, below, the diagonals; then farther out.
+    const float near_d = 6.0f, far_d = 22.0f;
+    const ImVec2 candidates[] = {
+        {p.x + near_d, p.y - h * 0.5f},
+        {p.x - near_d - w, p.y - h * 0.5f},
+        {p.x - w * 0.5f, p.y - near_d - h},
+        {p.x - w * 0.5f, p.y + near_d},
+        {p.x + near_d * 0.7f, p.y - near_d * 0.7f - h},
+        {p.x - near_d * 0.7f - w, p.y - near_d * 0.7f - h},
+        {p.x + near_d * 0.7f, p.y + near_d * 0.7f},
+        {p.x - near_d * 0.7f - w, p.y + near_d * 0.7f},
+        {p.x + far_d, p.y - h * 0.5f},
+        {p.x - far_d - w, p.y - h * 0.5f},
+        {p.x - w * 0.5f, p.y - far_d - h},
+        {p.x - w * 0.5f, p.y + far_d},
+        {p.x + far_d * 0.7f, p.y - far_d * 0.7f - h},
+        {p.x - far_d * 0.7f - w, p.y - far_d * 0.7f - h},
+        {p.x + far_d * 0.7f, p.y + far_d * 0.7f},
+        {p.x - far_d * 0.7f - w, p.y + far_d * 0.7f},
+    };
+    const int tries = item.dim ? 8 : 16;
+    for (int c = 0; c < tries; ++c) {
+      const ImVec4 r(candidates[c].x, candidates[c].y, candidates[c].x + w, candidates[c].y + h);
+      bool free = r.x >= 0 && r.y >= 0 && r.z <= display.x && r.w <= display.y;
+      for (std::size_t k = 0; free && k < placed_rects_.size(); ++k)
+        free = !overlaps(r, placed_rects_[k]);
+      if (!free) continue;
+      placed_rects_.push_back(ImVec4(r.x - 1, r.y - 1, r.z + 1, r.w + 1));
+      if (c >= 8) {
+        // Leader line from the joint to the nearest point of the box.
+        const ImVec2 q(std::clamp(p.x, r.x, r.z), std::clamp(p.y, r.y, r.w));
+        draw->AddLine(p, q, IM_COL32(220, 220, 220, 150), 1.0f);
+      }
+      draw->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.z, r.w),
+                          item.dim ? IM_COL32(0, 0, 0, 110) : IM_COL32(10, 12, 16, 205), 2.0f);
+      draw->AddText(ImVec2(r.x + pad, r.y + pad), item.colour, item.text);
+      break;
+    }
+  }
+}
+
+}  // namespace mocap::viewer

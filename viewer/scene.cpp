@@ -1,0 +1,164 @@
+// Joint descriptions (side, fingers, sensor labels) and the avatar's per-frame update.
+#include "viewer/scene.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+namespace mocap::viewer {
+namespace {
+
+std::string_view strip_namespace(std::string_view name) {
+  const auto colon = name.rfind(':');
+  return colon == std::string_view::npos ? name : name.substr(colon + 1);
+}
+
+bool contains_ci(std::string_view text, std::string_view word) {
+  if (word.size() > text.size()) return false;
+  for (std::size_t i = 0; i + word.size() <= text.size(); ++i) {
+    bool same = true;
+    for (std::size_t k = 0; k < word.size() && same; ++k)
+      same = std::tolower(static_cast<unsigned char>(text[i + k])) == word[k];
+    if (same) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Side side_from_name(std::string_view full) {
+  const std::string_view name = strip_namespace(full);
+  if (contains_ci(name, "left")) return Side::Left;
+  if (contains_ci(name, "right")) return Side::Right;
+  if (name.size() >= 2) {
+    // "LThigh", "L_Hip", "l_hip", "L.Arm": a one-letter prefix then a word boundary.
+    const char c0 = name[0], c1 = name[1];
+    const bool boundary = std::isupper(static_cast<unsigned char>(c1)) || c1 == '_' || c1 == '.' ||
+                          c1 == ' ' || c1 == '-';
+    if (boundary && (c0 == 'L' || c0 == 'l')) return Side::Left;
+    if (boundary && (c0 == 'R' || c0 == 'r')) return Side::Right;
+    // "hip_l", "hand.R": a one-letter suffix.
+    const char e0 = name[name.size() - 2], e1 = name[name.size() - 1];
+    if (e0 == '_' || e0 == '.' || e0 == '-') {
+      if (e1 == 'L' || e1 == 'l') return Side::Left;
+      if (e1 == 'R' || e1 == 'r') return Side::Right;
+    }
+  }
+  return Side::Centre;
+}
+
+bool finger_from_name(std::string_view full) {
+  const std::string_view name = strip_namespace(full);
+  for (std::string_view w : {"thumb", "index", "middle", "ring", "pinky", "finger", "little"})
+    if (contains_ci(name, w)) return true;
+  return false;
+}
+
+std::vector<JointInfo> describe_joints(const Skeleton& skeleton,
+                                       const std::optional<NeuronMatch>& match) {
+  std::vector<JointInfo> info(skeleton.joints.size());
+  char buf[16];
+  for (std::size_t j = 0; j < info.size(); ++j) {
+    JointInfo& ji = info[j];
+    ji.side = side_from_name(skeleton.joints[j].name);
+    ji.finger = finger_from_name(skeleton.joints[j].name);
+    ji.bone_id = static_cast<int>(j);
+    ji.short_name = std::string(strip_namespace(skeleton.joints[j].name));
+  }
+  if (match) {
+    const auto& bones = neuron_bones();
+    for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
+      const int j = match->joint_of_bone[b];
+      if (j < 0) continue;
+      JointInfo& ji = info[static_cast<std::size_t>(j)];
+      ji.neuron_index = static_cast<int>(b);
+      ji.bone_id = bones[b].bone_id;
+      ji.sensor_id = bones[b].sensor_id;
+      ji.short_name = std::string(bones[b].short_name);
+      ji.finger = is_finger_bone(b);
+      const bool right = (b >= 1 && b <= 3) || (b >= 13 && b <= 35);
+      ji.side = is_left_bone(b) ? Side::Left : right ? Side::Right : Side::Centre;
+    }
+  }
+  if (match && match->reference_joint >= 0)
+    info[static_cast<std::size_t>(match->reference_joint)].hidden = true;
+  for (JointInfo& ji : info) {
+    if (ji.sensor_id) {
+      const int n = std::snprintf(buf, sizeof buf, "%02X", static_cast<unsigned>(ji.sensor_id));
+      ji.sensor_label.assign(buf, static_cast<std::size_t>(std::clamp(n, 0, 15)));
+    } else {
+      ji.sensor_label.assign(1, '-');
+    }
+    ji.id_label = std::to_string(ji.bone_id);
+  }
+  return info;
+}
+
+void Avatar::set_skeleton(Skeleton s) {
+  skeleton = std::move(s);
+  neuron = recognize_neuron(skeleton);
+  joints = describe_joints(skeleton, neuron);
+  pose.resize(skeleton);
+  values.clear();
+  values.reserve(skeleton.values_per_frame);
+  evaluate_pose(skeleton, {}, pose);
+
+  // Size from the rest pose: its largest extent, then joint spheres a little thicker than the
+  // thinnest bone that meets them, so finger joints stay finger-sized next to a thick forearm.
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    if (joints[j].hidden) continue;
+    lo = glm::min(lo, pose.joint_position(j));
+    hi = glm::max(hi, pose.joint_position(j));
+  }
+  for (const glm::vec3& p : pose.end_site_position) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::vec3 extent = hi - lo;
+  scale = skeleton.joints.empty() ? 170.0f : std::max({extent.x, extent.y, extent.z, 1e-3f});
+  std::vector<float> thinnest(skeleton.joints.size(), 1e30f);
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const int p = skeleton.joints[j].parent;
+    if (p < 0 || joints[j].hidden || joints[static_cast<std::size_t>(p)].hidden) continue;
+    const float len = glm::length(skeleton.joints[j].offset);
+    if (len < scale * 1e-4f) continue;
+    const float r = bone_radius(len);
+    thinnest[j] = std::min(thinnest[j], r);
+    thinnest[static_cast<std::size_t>(p)] = std::min(thinnest[static_cast<std::size_t>(p)], r);
+  }
+  joint_radius.assign(skeleton.joints.size(), 0.0f);
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
+    joint_radius[j] = 1.3f * (thinnest[j] < 1e29f ? thinnest[j] : bone_radius(0.0f));
+}
+
+float Avatar::bone_radius(float length) const {
+  // 170 cm actor: floor 0.3 cm (phalanges), cap 3.2 cm (thighs).
+  return std::clamp(0.075f * length, scale * 0.0018f, scale * 0.019f);
+}
+
+void Avatar::set_values(std::span<const float> frame) {
+  if (frame.size() != skeleton.values_per_frame) {
+    set_rest_pose();
+    return;
+  }
+  values.assign(frame.begin(), frame.end());  // capacity reserved in set_skeleton
+  evaluate_pose(skeleton, values, pose);
+}
+
+void Avatar::set_rest_pose() {
+  values.clear();
+  evaluate_pose(skeleton, {}, pose);
+}
+
+std::size_t Avatar::row_count() const {
+  return neuron ? kNeuronBoneCount : skeleton.joints.size();
+}
+
+int Avatar::joint_of_row(std::size_t row) const {
+  return neuron ? neuron->joint_of_bone[row] : static_cast<int>(row);
+}
+
+}  // namespace mocap::viewer

@@ -1,0 +1,74 @@
+// What the app hands the viewer every frame: avatars (skeleton, pose, raw values), the
+// selection and the source description. Plain data; the viewer knows nothing of sockets.
+#pragma once
+#include <cstdint>
+#include <glm/vec3.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "stream/neuron_skeleton.h"
+#include "stream/pose.h"
+#include "stream/skeleton.h"
+
+namespace mocap::viewer {
+
+enum class Side : std::uint8_t { Centre, Left, Right };
+
+// Per-joint facts for colouring, labels and the bone table, worked out once per skeleton.
+struct JointInfo {
+  Side side = Side::Centre;
+  bool finger = false;         // a finger or in-hand bone (labels: "hands")
+  int neuron_index = -1;       // stream index when the skeleton is a Neuron one
+  int bone_id = -1;            // vendor Bone ID (Neuron) or the joint index
+  std::uint8_t sensor_id = 0;  // 0: no sensor on this bone
+  std::string short_name;      // "RHI1", or the name without a "namespace:" prefix
+  std::string sensor_label;    // "2B", or "-" without a sensor
+  std::string id_label;        // bone ID as text
+  bool hidden = false;         // not drawn: the Neuron "Reference" root
+};
+
+// Side from a joint name: "Left..."/"Right...", "mixamorig:LeftArm", "LThigh", "l_hip", "hand.L".
+Side side_from_name(std::string_view name);
+bool finger_from_name(std::string_view name);
+std::vector<JointInfo> describe_joints(const Skeleton& skeleton,
+                                       const std::optional<NeuronMatch>& m);
+
+// One performer: its skeleton and the current frame. The app owns it and calls set_values()
+// with each new frame; that evaluates the pose without allocating (sizes are fixed per skeleton).
+struct Avatar {
+  std::string name;
+  Skeleton skeleton;
+  std::optional<NeuronMatch> neuron;
+  std::vector<JointInfo> joints;
+  Pose pose;
+  std::vector<float> values;              // the current frame as received (empty: rest pose)
+  glm::vec3 colour{0.82f, 0.82f, 0.80f};  // centre-line colour; sides stay warm/cool
+  glm::vec3 offset{0.0f};                 // drawn displaced by this (side-by-side avatars)
+  // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
+  float scale = 170.0f;                   // largest extent of the rest pose (data units)
+  std::vector<float> joint_radius;        // sphere radius of every joint
+  float bone_radius(float length) const;  // radius of a bone this long (floor and cap)
+
+  void set_skeleton(Skeleton s);
+  void set_values(std::span<const float> frame);  // copies, then evaluates the pose
+  void set_rest_pose();
+  // The table rows: for a Neuron skeleton its 59 bones in stream order, else every joint.
+  std::size_t row_count() const;
+  int joint_of_row(std::size_t row) const;
+  glm::vec3 joint_position(std::size_t j) const { return pose.joint_position(j) + offset; }
+};
+
+enum class OverlayMode : std::uint8_t { None, Sensor, Id, Name };
+
+struct Scene {
+  std::vector<Avatar> avatars;
+  int selected_avatar = 0;
+  int selected_joint = -1;        // joint index in the selected avatar's skeleton, -1: none
+  std::string source = "T-pose";  // status line: "live 127.0.0.1:7001", "file x.bvh", "demo"
+  std::size_t frame_index = 0, frame_count = 0;
+  bool playing = false;
+};
+
+}  // namespace mocap::viewer

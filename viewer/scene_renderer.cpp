@@ -1,0 +1,408 @@
+// SceneRenderer: meshes, shader programs, instance lists and the draw sequence.
+#include "viewer/scene_renderer.h"
+
+#include <glad/gl.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <numbers>
+
+#include "shaders/embedded_shaders.h"
+
+namespace mocap::viewer {
+namespace {
+
+unsigned compile(GLenum type, std::string_view name, std::string& error) {
+  const std::string_view text = shaders::source(name);
+  if (text.empty()) {
+    error = "shader " + std::string(name) + " is not embedded";
+    return 0;
+  }
+  const unsigned shader = glCreateShader(type);
+  const char* src = text.data();
+  const GLint len = static_cast<GLint>(text.size());
+  glShaderSource(shader, 1, &src, &len);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+    error = std::string(name) + ": " + log;
+    glDeleteShader(shader);
+    return 0;
+  }
+  return shader;
+}
+
+unsigned link(std::string_view vert, std::string_view frag, std::string& error) {
+  const unsigned vs = compile(GL_VERTEX_SHADER, vert, error);
+  if (!vs) return 0;
+  const unsigned fs = compile(GL_FRAGMENT_SHADER, frag, error);
+  if (!fs) {
+    glDeleteShader(vs);
+    return 0;
+  }
+  const unsigned program = glCreateProgram();
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[2048];
+    glGetProgramInfoLog(program, sizeof log, nullptr, log);
+    error = std::string(vert) + "+" + std::string(frag) + ": " + log;
+    glDeleteProgram(program);
+    return 0;
+  }
+  return program;
+}
+
+void push_vertex(std::vector<float>& out, glm::vec3 p, glm::vec3 n) {
+  out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+}
+
+// A tapered bone along y in 0..1: narrow at the joint, widest near the parent end, then
+// tapering to the child, so the direction of a bone reads at a glance (like Blender's
+// octahedral bones, but rounder).
+std::vector<float> bone_mesh_data() {
+  constexpr int kSegments = 10;
+  const float profile_y[] = {0.0f, 0.14f, 1.0f};
+  const float profile_r[] = {0.45f, 1.0f, 0.32f};
+  std::vector<float> out;
+  const float two_pi = 2.0f * std::numbers::pi_v<float>;
+  auto ring = [&](float a) { return glm::vec3(std::cos(a), 0.0f, std::sin(a)); };
+  for (int band = 0; band < 2; ++band) {
+    const float y0 = profile_y[band], y1 = profile_y[band + 1];
+    const float r0 = profile_r[band], r1 = profile_r[band + 1];
+    // Outward normal of the band's slanted side in (radial, y).
+    const glm::vec2 n2 = glm::normalize(glm::vec2(y1 - y0, -(r1 - r0)));
+    for (int s = 0; s < kSegments; ++s) {
+      const float a0 = two_pi * s / kSegments, a1 = two_pi * (s + 1) / kSegments;
+      const glm::vec3 d0 = ring(a0), d1 = ring(a1);
+      const glm::vec3 n0 = d0 * n2.x + glm::vec3(0, n2.y, 0);
+      const glm::vec3 n1 = d1 * n2.x + glm::vec3(0, n2.y, 0);
+      const glm::vec3 p00 = d0 * r0 + glm::vec3(0, y0, 0), p01 = d1 * r0 + glm::vec3(0, y0, 0);
+      const glm::vec3 p10 = d0 * r1 + glm::vec3(0, y1, 0), p11 = d1 * r1 + glm::vec3(0, y1, 0);
+      push_vertex(out, p00, n0);
+      push_vertex(out, p10, n0);
+      push_vertex(out, p11, n1);
+      push_vertex(out, p00, n0);
+      push_vertex(out, p11, n1);
+      push_vertex(out, p01, n1);
+    }
+  }
+  // Caps.
+  for (int cap = 0; cap < 2; ++cap) {
+    const float y = cap == 0 ? profile_y[0] : profile_y[2];
+    const float r = cap == 0 ? profile_r[0] : profile_r[2];
+    const glm::vec3 n(0, cap == 0 ? -1.0f : 1.0f, 0);
+    for (int s = 0; s < kSegments; ++s) {
+      const float a0 = two_pi * s / kSegments, a1 = two_pi * (s + 1) / kSegments;
+      push_vertex(out, glm::vec3(0, y, 0), n);
+      push_vertex(out, ring(a0) * r + glm::vec3(0, y, 0), n);
+      push_vertex(out, ring(a1) * r + glm::vec3(0, y, 0), n);
+    }
+  }
+  return out;
+}
+
+// A UV sphere laid out for the two-point instance form: y in 0..1 (start = centre - r,
+// end = centre + r), so the shader's normal scaling gives the true sphere normal.
+std::vector<float> sphere_mesh_data() {
+  constexpr int kRings = 10, kSegments = 16;
+  const float pi = std::numbers::pi_v<float>;
+  auto point = [&](int ring, int seg) {
+    const float theta = pi * ring / kRings, phi = 2.0f * pi * seg / kSegments;
+    return glm::vec3(std::sin(theta) * std::cos(phi), -std::cos(theta),
+                     std::sin(theta) * std::sin(phi));
+  };
+  std::vector<float> out;
+  auto emit = [&](glm::vec3 s) {
+    push_vertex(out, glm::vec3(s.x, 0.5f + 0.5f * s.y, s.z), glm::vec3(s.x, 2.0f * s.y, s.z));
+  };
+  for (int r = 0; r < kRings; ++r) {
+    for (int s = 0; s < kSegments; ++s) {
+      const glm::vec3 a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1),
+                      d = point(r, s + 1);
+      emit(a);
+      emit(b);
+      emit(c);
+      emit(a);
+      emit(c);
+      emit(d);
+    }
+  }
+  return out;
+}
+
+glm::vec4 with_alpha(glm::vec3 c) {
+  return {c, 1.0f};
+}
+
+}  // namespace
+
+glm::vec3 side_colour(Side side, const glm::vec3& centre) {
+  switch (side) {
+    case Side::Left:
+      return {0.27f, 0.58f, 0.96f};  // cool
+    case Side::Right:
+      return {0.94f, 0.45f, 0.22f};  // warm
+    case Side::Centre:
+      break;
+  }
+  return centre;
+}
+
+SceneRenderer::~SceneRenderer() {
+  if (!solid_program_) return;
+  glDeleteProgram(solid_program_);
+  glDeleteProgram(grid_program_);
+  for (Mesh* m : {&bone_mesh_, &sphere_mesh_}) {
+    glDeleteVertexArrays(1, &m->vao);
+    glDeleteBuffers(1, &m->vertex_buffer);
+    glDeleteBuffers(1, &m->instance_buffer);
+  }
+  glDeleteVertexArrays(1, &grid_vao_);
+  glDeleteBuffers(1, &grid_buffer_);
+  if (msaa_fbo_) {
+    glDeleteFramebuffers(1, &msaa_fbo_);
+    glDeleteRenderbuffers(1, &msaa_colour_);
+    glDeleteRenderbuffers(1, &msaa_depth_);
+  }
+}
+
+bool SceneRenderer::init(std::string& error) {
+  solid_program_ = link("solid.vert", "solid.frag", error);
+  if (!solid_program_) return false;
+  grid_program_ = link("grid.vert", "grid.frag", error);
+  if (!grid_program_) return false;
+  u_solid_view_proj_ = glGetUniformLocation(solid_program_, "u_view_proj");
+  u_solid_shadow_ = glGetUniformLocation(solid_program_, "u_shadow");
+  u_solid_ground_ = glGetUniformLocation(solid_program_, "u_ground_y");
+  u_solid_eye_ = glGetUniformLocation(solid_program_, "u_eye");
+  u_solid_light_ = glGetUniformLocation(solid_program_, "u_light_dir");
+  u_solid_shadow_colour_ = glGetUniformLocation(solid_program_, "u_shadow_colour");
+  u_grid_view_proj_ = glGetUniformLocation(grid_program_, "u_view_proj");
+  u_grid_centre_ = glGetUniformLocation(grid_program_, "u_centre");
+  u_grid_extent_ = glGetUniformLocation(grid_program_, "u_extent");
+  u_grid_fine_ = glGetUniformLocation(grid_program_, "u_fine_radius");
+
+  make_mesh(bone_mesh_, bone_mesh_data());
+  make_mesh(sphere_mesh_, sphere_mesh_data());
+
+  const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  glGenVertexArrays(1, &grid_vao_);
+  glGenBuffers(1, &grid_buffer_);
+  glBindVertexArray(grid_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, grid_buffer_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  glBindVertexArray(0);
+
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  samples_ = max_samples >= 4 ? 4 : 0;
+  bones_.reserve(256);
+  joints_.reserve(256);
+  bone_owners_.reserve(256);
+  joint_owners_.reserve(256);
+  return true;
+}
+
+void SceneRenderer::make_mesh(Mesh& mesh, const std::vector<float>& data) {
+  mesh.vertex_count = static_cast<int>(data.size() / 6);
+  glGenVertexArrays(1, &mesh.vao);
+  glGenBuffers(1, &mesh.vertex_buffer);
+  glGenBuffers(1, &mesh.instance_buffer);
+  glBindVertexArray(mesh.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+               GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                        reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.instance_buffer);
+  for (int k = 0; k < 3; ++k) {
+    glEnableVertexAttribArray(2 + k);
+    glVertexAttribPointer(2 + k, 4, GL_FLOAT, GL_FALSE, sizeof(SolidInstance),
+                          reinterpret_cast<void*>(k * sizeof(glm::vec4)));
+    glVertexAttribDivisor(2 + k, 1);
+  }
+  glBindVertexArray(0);
+}
+
+void SceneRenderer::upload(Mesh& mesh, const std::vector<SolidInstance>& instances) {
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.instance_buffer);
+  const std::size_t bytes = instances.size() * sizeof(SolidInstance);
+  if (instances.size() > mesh.instance_capacity) {
+    mesh.instance_capacity = std::max<std::size_t>(instances.size() * 2, 128);
+    glBufferData(GL_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.instance_capacity * sizeof(SolidInstance)), nullptr,
+                 GL_DYNAMIC_DRAW);
+  }
+  if (bytes) glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), instances.data());
+}
+
+void SceneRenderer::build(const Scene& scene) {
+  bones_.clear();
+  joints_.clear();
+  bone_owners_.clear();
+  joint_owners_.clear();
+  for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
+    const Avatar& av = scene.avatars[a];
+    const bool avatar_selected = static_cast<int>(a) == scene.selected_avatar;
+    const int selected = avatar_selected ? scene.selected_joint : -1;
+    const auto& joints = av.skeleton.joints;
+    auto owner_colour = [&](int j) {
+      if (j == selected) return kSelectedColour;
+      return side_colour(av.joints[static_cast<std::size_t>(j)].side, av.colour);
+    };
+    auto add_bone = [&](int owner, const glm::vec3& from, const glm::vec3& to) {
+      const float len = glm::length(to - from);
+      if (len < av.scale * 1e-4f) return;
+      bones_.push_back({glm::vec4(from, av.bone_radius(len)), glm::vec4(to, 0.0f),
+                        with_alpha(owner_colour(owner))});
+      bone_owners_.push_back({static_cast<int>(a), owner});
+    };
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      if (av.joints[j].hidden) continue;
+      const glm::vec3 p = av.joint_position(j);
+      const int parent = joints[j].parent;
+      // A bone belongs to its parent joint: the parent's rotation is what turns it.
+      if (parent >= 0 && !av.joints[static_cast<std::size_t>(parent)].hidden)
+        add_bone(parent, av.joint_position(static_cast<std::size_t>(parent)), p);
+      const float r = av.joint_radius[j];
+      const glm::vec3 c =
+          static_cast<int>(j) == selected
+              ? kSelectedColour
+              : glm::mix(side_colour(av.joints[j].side, av.colour), glm::vec3(1.0f), 0.35f);
+      joints_.push_back({glm::vec4(p - glm::vec3(0, r, 0), r), glm::vec4(p + glm::vec3(0, r, 0), 0),
+                         with_alpha(c)});
+      joint_owners_.push_back({static_cast<int>(a), static_cast<int>(j)});
+    }
+    // End sites are the tips of their parent's bone.
+    for (std::size_t e = 0; e < av.skeleton.end_sites.size(); ++e) {
+      const int parent = av.skeleton.end_sites[e].parent;
+      add_bone(parent, av.joint_position(static_cast<std::size_t>(parent)),
+               av.pose.end_site_position[e] + av.offset);
+    }
+  }
+  stats_.bones = bones_.size();
+  stats_.joints = joints_.size();
+}
+
+void SceneRenderer::ensure_target(glm::ivec2 size) {
+  if (samples_ == 0 || size == target_size_) return;
+  if (!msaa_fbo_) {
+    glGenFramebuffers(1, &msaa_fbo_);
+    glGenRenderbuffers(1, &msaa_colour_);
+    glGenRenderbuffers(1, &msaa_depth_);
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_RGBA8, size.x, size.y);
+  glBindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples_, GL_DEPTH24_STENCIL8, size.x, size.y);
+  glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                            msaa_depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) samples_ = 0;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  target_size_ = size;
+}
+
+void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, const glm::vec3& grid_centre) {
+  stats_.draw_calls = 0;
+  if (fb.x <= 0 || fb.y <= 0) return;
+  ensure_target(fb);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ ? msaa_fbo_ : 0);
+  glViewport(0, 0, fb.x, fb.y);
+  glDisable(GL_SCISSOR_TEST);  // the ImGui backend leaves it on
+  glClearColor(0.115f, 0.125f, 0.145f, 1.0f);
+  glClearStencil(0);
+  glDepthMask(GL_TRUE);
+  glStencilMask(0xFF);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+
+  const glm::mat4 view_proj =
+      camera.projection(static_cast<float>(fb.x) / static_cast<float>(fb.y)) * camera.view();
+
+  // Ground grid: blended, no depth writes.
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_FALSE);
+  glDisable(GL_CULL_FACE);
+  glUseProgram(grid_program_);
+  glUniformMatrix4fv(u_grid_view_proj_, 1, GL_FALSE, glm::value_ptr(view_proj));
+  glUniform2f(u_grid_centre_, std::round(grid_centre.x / 100.0f) * 100.0f,
+              std::round(grid_centre.z / 100.0f) * 100.0f);
+  glUniform1f(u_grid_extent_, 1500.0f);
+  glUniform1f(u_grid_fine_, 250.0f);
+  glBindVertexArray(grid_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  ++stats_.draw_calls;
+
+  upload(bone_mesh_, bones_);
+  upload(sphere_mesh_, joints_);
+
+  glUseProgram(solid_program_);
+  glUniformMatrix4fv(u_solid_view_proj_, 1, GL_FALSE, glm::value_ptr(view_proj));
+  const glm::vec3 eye = camera.eye();
+  glUniform3fv(u_solid_eye_, 1, glm::value_ptr(eye));
+  // Key light from above-left of the camera, so it lights whatever the camera looks at.
+  const glm::vec3 light = glm::normalize(-camera.forward() + 0.6f * camera.up() -
+                                         0.45f * camera.right() + glm::vec3(0.0f, 0.4f, 0.0f));
+  glUniform3fv(u_solid_light_, 1, glm::value_ptr(light));
+
+  // Ground projection: the skeleton flattened onto y = 0, every pixel darkened once
+  // (stencil), so height above the ground can be read.
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_STENCIL_TEST);
+  glStencilFunc(GL_EQUAL, 0, 0xFF);
+  glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+  glUniform1i(u_solid_shadow_, 1);
+  glUniform1f(u_solid_ground_, 0.0f);
+  glUniform4f(u_solid_shadow_colour_, 0.0f, 0.0f, 0.0f, 0.45f);
+  glBindVertexArray(bone_mesh_.vao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, bone_mesh_.vertex_count,
+                        static_cast<GLsizei>(bones_.size()));
+  glBindVertexArray(sphere_mesh_.vao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, sphere_mesh_.vertex_count,
+                        static_cast<GLsizei>(joints_.size()));
+  stats_.draw_calls += 2;
+  glDisable(GL_STENCIL_TEST);
+
+  // The skeleton: opaque, depth-tested.
+  glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glUniform1i(u_solid_shadow_, 0);
+  glBindVertexArray(bone_mesh_.vao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, bone_mesh_.vertex_count,
+                        static_cast<GLsizei>(bones_.size()));
+  glBindVertexArray(sphere_mesh_.vao);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, sphere_mesh_.vertex_count,
+                        static_cast<GLsizei>(joints_.size()));
+  stats_.draw_calls += 2;
+  glBindVertexArray(0);
+
+  if (samples_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, fb.x, fb.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace mocap::viewer

@@ -1,0 +1,85 @@
+// Draws a Scene with OpenGL 3.3: ground grid, ground projection (shadow), and every
+// avatar's bones and joints in two instanced draws. Instance buffers are reused: in steady
+// state a frame allocates nothing.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+#include <string>
+#include <vector>
+
+#include "viewer/orbit_camera.h"
+#include "viewer/scene.h"
+
+namespace mocap::viewer {
+
+struct SolidInstance {
+  glm::vec4 start_radius;  // xyz start, w radius
+  glm::vec4 end;           // xyz end
+  glm::vec4 colour;
+};
+
+// Which joint of which avatar a drawn solid belongs to (picking, highlighting).
+struct SolidOwner {
+  int avatar;
+  int joint;
+};
+
+struct RenderStats {
+  int draw_calls = 0;
+  std::size_t bones = 0, joints = 0;
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer() = default;
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+  ~SceneRenderer();
+
+  bool init(std::string& error);  // needs a current GL context
+  // CPU half: instance lists from the scene's poses (no GL calls).
+  void build(const Scene& scene);
+  // GPU half: uploads instances and draws into the default framebuffer (through an MSAA
+  // target when available). Leaves the viewport set to the whole framebuffer.
+  void draw(const OrbitCamera& camera, glm::ivec2 framebuffer, const glm::vec3& grid_centre);
+
+  const std::vector<SolidInstance>& bones() const { return bones_; }
+  const std::vector<SolidOwner>& bone_owners() const { return bone_owners_; }
+  const std::vector<SolidInstance>& joints() const { return joints_; }
+  const std::vector<SolidOwner>& joint_owners() const { return joint_owners_; }
+  const RenderStats& stats() const { return stats_; }
+  int msaa_samples() const { return samples_; }
+
+ private:
+  struct Mesh {
+    unsigned vao = 0, vertex_buffer = 0, instance_buffer = 0;
+    int vertex_count = 0;
+    std::size_t instance_capacity = 0;
+  };
+  void make_mesh(Mesh& mesh, const std::vector<float>& interleaved);
+  void upload(Mesh& mesh, const std::vector<SolidInstance>& instances);
+  void ensure_target(glm::ivec2 size);
+
+  unsigned solid_program_ = 0, grid_program_ = 0;
+  Mesh bone_mesh_, sphere_mesh_;
+  unsigned grid_vao_ = 0, grid_buffer_ = 0;
+  unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
+  glm::ivec2 target_size_{0, 0};
+  int samples_ = 0;
+
+  std::vector<SolidInstance> bones_, joints_;
+  std::vector<SolidOwner> bone_owners_, joint_owners_;
+  RenderStats stats_;
+
+  // Uniform locations.
+  int u_solid_view_proj_ = -1, u_solid_shadow_ = -1, u_solid_ground_ = -1, u_solid_eye_ = -1,
+      u_solid_light_ = -1, u_solid_shadow_colour_ = -1;
+  int u_grid_view_proj_ = -1, u_grid_centre_ = -1, u_grid_extent_ = -1, u_grid_fine_ = -1;
+};
+
+// Colours shared by the renderer and the overlay labels.
+glm::vec3 side_colour(Side side, const glm::vec3& centre);
+inline constexpr glm::vec3 kSelectedColour{1.0f, 0.85f, 0.15f};
+
+}  // namespace mocap::viewer

@@ -1,0 +1,109 @@
+// The viewer: one frame = input -> camera -> ImGui panels and labels -> GL -> present.
+// Runs the same over any RenderBackend (window or OSMesa). The app fills the Scene and the
+// ConnectionView every frame and acts on the UiRequests that come back.
+#pragma once
+#include <filesystem>
+#include <glm/mat4x4.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "viewer/render_backend.h"
+#include "viewer/scene.h"
+#include "viewer/scene_renderer.h"
+#include "viewer/viewer_types.h"
+
+namespace mocap::viewer {
+
+// CPU time of the render thread per frame, in milliseconds.
+struct FrameTimings {
+  double scene_ms = 0;    // camera, instance lists (build)
+  double ui_ms = 0;       // ImGui NewFrame .. Render: panels, table, labels
+  double gl_ms = 0;       // GL submission: SceneRenderer::draw + ImGui_ImplOpenGL3_RenderDrawData
+  double present_ms = 0;  // swap / glFinish: waiting for the GPU (llvmpipe)
+  double total_ms = 0;
+  double own_cpu_ms() const { return scene_ms + ui_ms; }  // ours, outside the GL driver
+};
+
+class Viewer {
+ public:
+  Viewer(RenderBackend& backend, ViewerSettings settings);
+  ~Viewer();
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  bool init(std::string& error);
+  // Draws one frame. `delta_seconds` is the time since the previous frame (the status line
+  // shows it; deterministic settings ignore it and show a fixed clock).
+  const UiRequests& frame(Scene& scene, const ConnectionView& connection, float delta_seconds);
+  // Only the clear + present, for a baseline in benchmarks.
+  void empty_frame();
+
+  // The default framebuffer as RGBA rows, top row first.
+  void read_pixels(std::vector<unsigned char>& rgba, glm::ivec2& size) const;
+
+  ViewerSettings& settings() { return settings_; }
+  OrbitCamera& camera() { return camera_; }
+  const FrameTimings& timings() const { return timings_; }
+  const SceneRenderer& renderer() const { return renderer_; }
+  void apply_camera_preset(CameraPreset preset, const Scene& scene);
+  void frame_all(const Scene& scene);
+  // Selects a joint and scrolls the bone table to it.
+  void select(Scene& scene, int avatar, int joint);
+
+ private:
+  void handle_input(Scene& scene);
+  void draw_connection_panel(const ConnectionView& connection);
+  void draw_settings_panel(const Scene& scene);
+  void draw_bone_table(Scene& scene);
+  void draw_status_line(const Scene& scene);
+  void draw_help_panel();
+  void draw_labels(const Scene& scene, const glm::mat4& view_proj);
+  void frame_hand(const Scene& scene, Side side);
+  void update_follow(const Scene& scene);
+
+  RenderBackend& backend_;
+  ViewerSettings settings_;
+  OrbitCamera camera_;
+  SceneRenderer renderer_;
+  UiRequests requests_;
+  FrameTimings timings_;
+  ImGuiContext* imgui_ = nullptr;
+  bool initialised_ = false;
+  bool camera_pending_ = true;  // apply settings_.camera on the first frame with a scene
+  glm::vec3 follow_offset_{0.0f};
+  bool follow_active_ = false;
+  float smoothed_dt_ = 1.0f / 60.0f;
+  std::uint64_t frame_number_ = 0;
+
+  // Connection panel edit buffers.
+  char host_buffer_[128] = "127.0.0.1";
+  int port_value_ = 7001;
+  bool port_edited_ = false;
+  char record_buffer_[256] = "recording.bvh";
+  bool connection_fields_loaded_ = false;
+
+  // Bone table.
+  ImGuiTextFilter filter_;
+  std::vector<int> table_rows_;  // display order: row indices (sorted)
+  bool scroll_to_selection_ = false;
+
+  // Label placement, reused every frame.
+  struct LabelItem {
+    ImVec2 anchor;
+    const char* text;
+    ImU32 colour;
+    int priority;  // lower first
+    bool dim;
+  };
+  std::vector<LabelItem> label_items_;
+  std::vector<ImVec4> placed_rects_;  // x0, y0, x1, y1
+};
+
+// Writes RGBA rows (top row first) as a PNG. False and `error` on failure.
+bool write_png(const std::filesystem::path& path, const std::vector<unsigned char>& rgba,
+               glm::ivec2 size, std::string& error);
+
+}  // namespace mocap::viewer

@@ -1,0 +1,74 @@
+// The plain structs between the app and the viewer: settings, what the connection panel
+// shows (filled by the app; the viewer never sees a socket) and what the user asked for.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stream/euler.h"
+#include "stream/neuron_skeleton.h"
+#include "viewer/orbit_camera.h"
+#include "viewer/scene.h"
+
+namespace mocap::viewer {
+
+enum class Units : std::uint8_t { Centimetres, Metres };
+
+struct PanelSet {
+  bool connection = false, settings = false, bones = false, status = false, help = false;
+};
+// "connection,settings,bones,status,help", "all" or "none"; false on an unknown name.
+bool parse_panels(std::string_view list, PanelSet& out, std::string& error);
+
+struct ViewerSettings {
+  EulerOrder order = EulerOrder::YXZ;
+  NeuronVariant variant = NeuronVariant::AxisNeuron;
+  Units units = Units::Centimetres;
+  OverlayMode overlay = OverlayMode::None;
+  bool overlay_body = true, overlay_hands = true;
+  PanelSet panels;
+  CameraPreset camera = CameraPreset::Front;
+  bool follow_hips = false;
+  // Screenshots: fixed frame time and no measured timings, so the image is reproducible.
+  bool deterministic = false;
+};
+
+struct ConnectionView {
+  enum class State : std::uint8_t { Disconnected, Connecting, Connected, Error };
+  State state = State::Disconnected;
+  bool available = false;  // false until the app wires a client: the panel says so
+  std::string host = "127.0.0.1";
+  int port = 7001;
+  bool udp = false;
+  std::string error;
+  double frames_per_second = 0.0, bytes_per_second = 0.0;
+  std::uint64_t frames_total = 0, bytes_total = 0;
+  std::vector<std::pair<std::string, std::uint64_t>> bad_frames;  // kind, count
+  std::string format;  // "text", "binary (current header)", ...
+  std::string layout;  // describe(StreamLayout)
+  std::vector<std::string> avatars;
+  bool recording = false;
+  std::string record_path;
+};
+std::string_view to_string(ConnectionView::State s);
+
+// What the user asked for this frame. The app acts on it; the viewer changes nothing itself
+// beyond its own view state (camera, panels, selection).
+struct UiRequests {
+  bool connect = false, disconnect = false;
+  std::optional<std::string> host;
+  std::optional<int> port;
+  std::optional<bool> udp;
+  std::optional<EulerOrder> order;
+  std::optional<NeuronVariant> variant;
+  bool record_start = false, record_stop = false;
+  std::string record_path;
+  bool toggle_pause = false;
+  int step_frames = 0;  // -1 / +1 from the arrow keys
+  bool quit = false;
+  void clear() { *this = UiRequests{}; }
+};
+
+}  // namespace mocap::viewer
