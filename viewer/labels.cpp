@@ -33,7 +33,6 @@ ImU32 label_colour(Side side, bool selected) {
 
 void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
   if (settings_.overlay == OverlayMode::None) return;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
   label_items_.clear();
   placed_rects_.clear();
 
@@ -44,9 +43,10 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
       if (ji.hidden) continue;
       const glm::vec4 clip = view_proj * glm::vec4(av.joint_position(j), 1.0f);
       if (clip.w <= 1e-4f) continue;
-      const ImVec2 p((clip.x / clip.w * 0.5f + 0.5f) * display.x,
-                     (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * display.y);
-      if (p.x < -50 || p.y < -50 || p.x > display.x + 50 || p.y > display.y + 50) continue;
+      const glm::vec4& v = view_rect_;
+      const ImVec2 p(v.x + (clip.x / clip.w * 0.5f + 0.5f) * v.z,
+                     v.y + (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * v.w);
+      if (p.x < v.x || p.y < v.y || p.x > v.x + v.z || p.y > v.y + v.w) continue;
       // Every joint on screen keeps a small keep-out square, so no label hides a joint.
       placed_rects_.push_back(ImVec4(p.x - 3, p.y - 3, p.x + 3, p.y + 3));
       if (ji.finger ? !settings_.overlay_hands : !settings_.overlay_body) continue;
@@ -56,7 +56,7 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
       switch (settings_.overlay) {
         case OverlayMode::Sensor:
           item.text = ji.sensor_label.c_str();
-          if (!ji.sensor_id) {  // no sensor on this bone: a dim "-", placed last, never a leader
+          if (!ji.sensor_id) {  // no sensor on this bone: a grey ring, no text
             item.dim = true;
             item.priority = selected ? 0 : 2;
             item.colour = IM_COL32(150, 150, 150, 170);
@@ -81,7 +81,15 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
 
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float pad = 2.0f;
+  // No sensor on a bone: a small grey ring on its joint says so without adding text (drawn
+  // first, so real labels stay on top).
   for (const LabelItem& item : label_items_) {
+    if (!item.dim) continue;
+    draw->AddCircle(item.anchor, 4.5f, IM_COL32(20, 20, 20, 200), 12, 3.0f);
+    draw->AddCircle(item.anchor, 4.5f, IM_COL32(190, 190, 190, 220), 12, 1.2f);
+  }
+  for (const LabelItem& item : label_items_) {
+    if (item.dim) continue;
     const ImVec2 size = ImGui::CalcTextSize(item.text);
     const float w = size.x + 2 * pad, h = size.y + 2 * pad;
     const ImVec2 p = item.anchor;
@@ -105,10 +113,11 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
         {p.x + far_d * 0.7f, p.y + far_d * 0.7f},
         {p.x - far_d * 0.7f - w, p.y + far_d * 0.7f},
     };
-    const int tries = item.dim ? 8 : 16;
+    const int tries = 16;
     for (int c = 0; c < tries; ++c) {
       const ImVec4 r(candidates[c].x, candidates[c].y, candidates[c].x + w, candidates[c].y + h);
-      bool free = r.x >= 0 && r.y >= 0 && r.z <= display.x && r.w <= display.y;
+      bool free = r.x >= view_rect_.x && r.y >= view_rect_.y &&
+                  r.z <= view_rect_.x + view_rect_.z && r.w <= view_rect_.y + view_rect_.w;
       for (std::size_t k = 0; free && k < placed_rects_.size(); ++k)
         free = !overlaps(r, placed_rects_[k]);
       if (!free) continue;

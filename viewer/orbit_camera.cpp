@@ -59,6 +59,20 @@ void OrbitCamera::frame_sphere(const glm::vec3& centre, float radius, float aspe
   distance = std::clamp(std::max(radius, 1.0f) / std::sin(half), 2.0f, 50000.0f);
 }
 
+void OrbitCamera::frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin) {
+  target = (lo + hi) * 0.5f;
+  const glm::vec3 half = (hi - lo) * 0.5f;
+  auto extent_along = [&](const glm::vec3& axis) {
+    return std::abs(half.x * axis.x) + std::abs(half.y * axis.y) + std::abs(half.z * axis.z);
+  };
+  const float tan_y = std::tan(glm::radians(fov_y_deg) * 0.5f);
+  const float tan_x = tan_y * std::max(aspect, 1e-3f);
+  const float depth = extent_along(forward());
+  // The nearest face of the box is `depth` closer than the target: fit the box there.
+  const float fit = std::max(extent_along(right()) / tan_x, extent_along(up()) / tan_y) * margin;
+  distance = std::clamp(fit + depth, 2.0f, 50000.0f);
+}
+
 void OrbitCamera::set_angles(float yaw, float pitch) {
   yaw_deg = yaw;
   pitch_deg = std::clamp(pitch, -89.0f, 89.0f);

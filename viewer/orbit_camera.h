@@ -30,6 +30,9 @@ class OrbitCamera {
   void zoom(float wheel_steps);
   // Places the target at `centre` and backs off until a sphere of `radius` fills the view.
   void frame_sphere(const glm::vec3& centre, float radius, float aspect);
+  // Keeps the angles; places the target at the box centre and backs off until the box, as
+  // seen from this direction, fits the view with `margin` (1.1 = 10 % spare) around it.
+  void frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin);
   void set_angles(float yaw, float pitch);
   // Orientation that looks along `direction` (from the eye toward the target).
   void look_along(const glm::vec3& direction);

@@ -81,7 +81,7 @@ ChannelSlots slots_of(const Joint& joint) {
 void Viewer::draw_connection_panel(const ConnectionView& c) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(330.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Connection", &settings_.panels.connection, kPanelFlags)) {
     ImGui::End();
     return;
@@ -155,9 +155,10 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
 
 void Viewer::draw_settings_panel(const Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float y = settings_.panels.connection ? std::min(330.0f, display.y * 0.5f) : 8.0f;
-  ImGui::SetNextWindowPos(ImVec2(8, y), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(330.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
+  // Bottom-left, above the status line; the connection panel takes the top-left.
+  const float bottom = display.y - 8.0f - (settings_.panels.status ? status_line_height() : 0.0f);
+  ImGui::SetNextWindowPos(ImVec2(8, bottom), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Settings", &settings_.panels.settings, kPanelFlags)) {
     ImGui::End();
     return;
@@ -232,8 +233,8 @@ void Viewer::draw_settings_panel(const Scene& scene) {
 
 void Viewer::draw_bone_table(Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float status_h = settings_.panels.status ? 30.0f : 0.0f;
-  const float width = std::min(720.0f, display.x * 0.56f);
+  const float status_h = settings_.panels.status ? status_line_height() : 0.0f;
+  const float width = bone_table_width(display.x);
   ImGui::SetNextWindowPos(ImVec2(display.x - width - 8, 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(width, display.y - 16 - status_h), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Bones", &settings_.panels.bones, kPanelFlags)) {
@@ -435,9 +436,13 @@ void Viewer::draw_bone_table(Scene& scene) {
   ImGui::End();
 }
 
+float Viewer::status_line_height() {
+  return ImGui::GetFrameHeight() + 8.0f;
+}
+
 void Viewer::draw_status_line(const Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float h = ImGui::GetFrameHeight() + 8.0f;
+  const float h = status_line_height();
   ImGui::SetNextWindowPos(ImVec2(0, display.y - h), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(display.x, h), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |

@@ -135,8 +135,8 @@ void Avatar::set_skeleton(Skeleton s) {
 }
 
 float Avatar::bone_radius(float length) const {
-  // 170 cm actor: floor 0.3 cm (phalanges), cap 3.2 cm (thighs).
-  return std::clamp(0.075f * length, scale * 0.0018f, scale * 0.019f);
+  // 170 cm actor: floor 0.3 cm (phalanges), cap 3.4 cm (thighs).
+  return std::clamp(0.1f * length, scale * 0.0018f, scale * 0.02f);
 }
 
 void Avatar::set_values(std::span<const float> frame) {

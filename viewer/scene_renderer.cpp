@@ -3,6 +3,7 @@
 
 #include <glad/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -319,7 +320,8 @@ void SceneRenderer::ensure_target(glm::ivec2 size) {
   target_size_ = size;
 }
 
-void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, const glm::vec3& grid_centre) {
+void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 viewport,
+                         const glm::vec3& grid_centre) {
   stats_.draw_calls = 0;
   if (fb.x <= 0 || fb.y <= 0) return;
   ensure_target(fb);
@@ -331,9 +333,13 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, const glm::ve
   glDepthMask(GL_TRUE);
   glStencilMask(0xFF);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  viewport.z = std::max(viewport.z, 1);
+  viewport.w = std::max(viewport.w, 1);
+  glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
 
   const glm::mat4 view_proj =
-      camera.projection(static_cast<float>(fb.x) / static_cast<float>(fb.y)) * camera.view();
+      camera.projection(static_cast<float>(viewport.z) / static_cast<float>(viewport.w)) *
+      camera.view();
 
   // Ground grid: blended, no depth writes.
   glEnable(GL_BLEND);
@@ -402,6 +408,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, const glm::ve
     glBlitFramebuffer(0, 0, fb.x, fb.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
+  glViewport(0, 0, fb.x, fb.y);
   glDisable(GL_DEPTH_TEST);
 }
 

@@ -41,8 +41,10 @@ class SceneRenderer {
   // CPU half: instance lists from the scene's poses (no GL calls).
   void build(const Scene& scene);
   // GPU half: uploads instances and draws into the default framebuffer (through an MSAA
-  // target when available). Leaves the viewport set to the whole framebuffer.
-  void draw(const OrbitCamera& camera, glm::ivec2 framebuffer, const glm::vec3& grid_centre);
+  // target when available): clears all of it, draws the scene into `viewport` (x, y, w, h
+  // in GL pixels, origin bottom-left), and leaves the viewport set to the whole framebuffer.
+  void draw(const OrbitCamera& camera, glm::ivec2 framebuffer, glm::ivec4 viewport,
+            const glm::vec3& grid_centre);
 
   const std::vector<SolidInstance>& bones() const { return bones_; }
   const std::vector<SolidOwner>& bone_owners() const { return bone_owners_; }

@@ -147,9 +147,8 @@ void Viewer::frame_all(const Scene& scene) {
     }
   }
   if (lo.x > hi.x) return;
-  const glm::ivec2 size = backend_.framebuffer_size();
-  const float aspect = static_cast<float>(size.x) / static_cast<float>(std::max(size.y, 1));
-  camera_.frame_sphere((lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f * 1.02f, aspect);
+  // Some room so the ground shadow and a raised hand stay in view.
+  camera_.frame_box(lo, hi, view_aspect(), 1.12f);
 }
 
 void Viewer::frame_hand(const Scene& scene, Side side) {
@@ -181,9 +180,7 @@ void Viewer::frame_hand(const Scene& scene, Side side) {
   // and the thumb points forward (+z), so every finger and the thumb are apart on screen.
   const glm::mat3 r(av.pose.joint_global[static_cast<std::size_t>(hand)]);
   camera_.look_along(-(r * glm::normalize(glm::vec3(0.0f, 1.0f, 0.55f))));
-  const glm::ivec2 size = backend_.framebuffer_size();
-  const float aspect = static_cast<float>(size.x) / static_cast<float>(std::max(size.y, 1));
-  camera_.frame_sphere((lo + hi) * 0.5f, glm::length(hi - lo) * 0.5f * 1.08f, aspect);
+  camera_.frame_box(lo, hi, view_aspect(), 1.15f);
 }
 
 void Viewer::apply_camera_preset(CameraPreset preset, const Scene& scene) {
@@ -228,6 +225,20 @@ void Viewer::update_follow(const Scene& scene) {
   camera_.target = p + follow_offset_;
 }
 
+void Viewer::update_view_rect() {
+  // The bone table docks on the right and the status line at the bottom: the 3D view uses
+  // what is left, so neither hides the skeleton. Other panels float over the view.
+  const glm::ivec2 display = backend_.display_size();
+  float w = static_cast<float>(display.x), h = static_cast<float>(display.y);
+  if (settings_.panels.bones) w -= bone_table_width(w) + 16.0f;
+  if (settings_.panels.status) h -= status_line_height();
+  view_rect_ = glm::vec4(0.0f, 0.0f, std::max(w, 16.0f), std::max(h, 16.0f));
+}
+
+float Viewer::view_aspect() const {
+  return view_rect_.z / std::max(view_rect_.w, 1.0f);
+}
+
 void Viewer::select(Scene& scene, int avatar, int joint) {
   scene.selected_avatar = avatar;
   scene.selected_joint = joint;
@@ -237,19 +248,18 @@ void Viewer::select(Scene& scene, int avatar, int joint) {
 void Viewer::handle_input(Scene& scene) {
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    const glm::ivec2 display = backend_.display_size();
+    const glm::vec4 rect = view_rect_;
     if (io.MouseDown[0] && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) &&
         io.MouseDragMaxDistanceSqr[0] > 9.0f)
       camera_.rotate(io.MouseDelta.x, io.MouseDelta.y);
     if ((io.MouseDown[1] || io.MouseDown[2]) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
-      camera_.pan(io.MouseDelta.x, io.MouseDelta.y, static_cast<float>(display.y));
+      camera_.pan(io.MouseDelta.x, io.MouseDelta.y, rect.w);
     if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
     // A click (press and release without dragging) picks.
-    if (io.MouseReleased[0] && io.MouseDragMaxDistanceSqr[0] <= 9.0f && display.x > 0 &&
-        display.y > 0) {
-      const float aspect = static_cast<float>(display.x) / static_cast<float>(display.y);
-      const glm::mat4 vp = camera_.projection(aspect) * camera_.view();
-      const Ray ray = screen_ray(vp, {io.MousePos.x, io.MousePos.y}, glm::vec2(display));
+    if (io.MouseReleased[0] && io.MouseDragMaxDistanceSqr[0] <= 9.0f && rect.z > 0 && rect.w > 0) {
+      const glm::mat4 vp = camera_.projection(view_aspect()) * camera_.view();
+      const Ray ray = screen_ray(vp, {io.MousePos.x - rect.x, io.MousePos.y - rect.y},
+                                 glm::vec2(rect.z, rect.w));
       if (auto hit = pick(renderer_, ray))
         select(scene, hit->avatar, hit->joint);
       else
@@ -294,6 +304,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   ImGui::NewFrame();
   const auto t_new_frame = Clock::now();
 
+  update_view_rect();
   if (camera_pending_ && !scene.avatars.empty()) {
     apply_camera_preset(settings_.camera, scene);
     camera_pending_ = false;
@@ -303,9 +314,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   renderer_.build(scene);
   const auto t_scene = Clock::now();
 
-  const glm::ivec2 display = backend_.display_size();
-  const float aspect = static_cast<float>(display.x) / static_cast<float>(std::max(display.y, 1));
-  const glm::mat4 view_proj = camera_.projection(aspect) * camera_.view();
+  const glm::mat4 view_proj = camera_.projection(view_aspect()) * camera_.view();
   draw_labels(scene, view_proj);
   if (settings_.panels.connection) draw_connection_panel(connection);
   if (settings_.panels.settings) draw_settings_panel(scene);
@@ -322,7 +331,15 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
     const int hips = hips_joint(av);
     if (hips >= 0) grid_centre = av.joint_position(static_cast<std::size_t>(hips));
   }
-  renderer_.draw(camera_, fb, grid_centre);
+  // The 3D view's rectangle in framebuffer pixels (GL counts rows from the bottom).
+  const glm::ivec2 display = backend_.display_size();
+  const float sx = static_cast<float>(fb.x) / static_cast<float>(std::max(display.x, 1));
+  const float sy = static_cast<float>(fb.y) / static_cast<float>(std::max(display.y, 1));
+  const glm::ivec4 viewport(
+      static_cast<int>(view_rect_.x * sx),
+      static_cast<int>(static_cast<float>(fb.y) - (view_rect_.y + view_rect_.w) * sy),
+      static_cast<int>(view_rect_.z * sx), static_cast<int>(view_rect_.w * sy));
+  renderer_.draw(camera_, fb, viewport, grid_centre);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   const auto t_gl = Clock::now();
   backend_.present();

@@ -2,8 +2,10 @@
 // Runs the same over any RenderBackend (window or OSMesa). The app fills the Scene and the
 // ConnectionView every frame and acts on the UiRequests that come back.
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +65,12 @@ class Viewer {
   void draw_labels(const Scene& scene, const glm::mat4& view_proj);
   void frame_hand(const Scene& scene, Side side);
   void update_follow(const Scene& scene);
+  void update_view_rect();
+  float view_aspect() const;
+  static float bone_table_width(float display_width) {
+    return std::min(720.0f, display_width * 0.56f);
+  }
+  static float status_line_height();
 
   RenderBackend& backend_;
   ViewerSettings settings_;
@@ -77,6 +85,7 @@ class Viewer {
   bool follow_active_ = false;
   float smoothed_dt_ = 1.0f / 60.0f;
   std::uint64_t frame_number_ = 0;
+  glm::vec4 view_rect_{0.0f, 0.0f, 1.0f, 1.0f};  // 3D view in display coordinates: x, y, w, h
 
   // Connection panel edit buffers.
   char host_buffer_[128] = "127.0.0.1";

@@ -1,0 +1,190 @@
+// Golden images of the real mocap-viewer binary (--headless --screenshot through OSMesa),
+// plus checks on what the images mean (which side the left hand is on) and on the command
+// line's failure paths (no display, bad options).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include "image_compare.h"
+#include "test_support.h"
+
+namespace {
+
+using mocap::test::Image;
+using mocap::test::output_dir;
+using mocap::test::shared_data_dir;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout + stderr
+};
+
+RunResult run_viewer(const std::string& args, const std::string& log_name,
+                     const std::string& env_prefix = "") {
+  const auto log = output_dir() / (log_name + ".log");
+  const std::string command = env_prefix + "'" + std::string(MOCAP_VIEWER_EXE) + "' " + args +
+                              " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  r.output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+// Renders `name` with `args` and checks it against its baseline; returns the image.
+Image golden(const std::string& name, const std::string& args) {
+  const auto png = output_dir() / (name + ".png");
+  std::filesystem::remove(png);
+  const RunResult r = run_viewer("--headless --screenshot '" + png.string() + "' " + args, name);
+  INFO("mocap-viewer said: " << r.output);
+  REQUIRE(r.exit_code == 0);
+  mocap::test::check_golden(name, png);
+  return mocap::test::load_png(png);
+}
+
+std::string shared_file(const char* name) {
+  return "'" + (shared_data_dir() / "bvh" / name).string() + "'";
+}
+
+// Pixels of the skeleton's side colours: cool blue (left side) and warm orange (right side).
+// Green tells them from the grid's axis lines (red X: g == b; blue Z: g close to r).
+bool is_left_colour(const unsigned char* p) {
+  return p[2] > p[0] + 50 && p[1] > p[0] + 35 && p[2] > 100;
+}
+bool is_right_colour(const unsigned char* p) {
+  return p[0] > p[2] + 50 && p[1] > p[2] + 20 && p[0] > 100;
+}
+
+struct SideCounts {
+  std::size_t left_in_left_half = 0, left_in_right_half = 0;
+  std::size_t right_in_left_half = 0, right_in_right_half = 0;
+};
+SideCounts count_sides(const Image& img) {
+  SideCounts c;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      // A band down the middle is left out: the spine and the grid's blue Z axis are there.
+      if (std::abs(x - img.width / 2) < img.width / 20) continue;
+      const unsigned char* p = img.at(x, y);
+      const bool right_half = x >= img.width / 2;
+      if (is_left_colour(p)) (right_half ? c.left_in_right_half : c.left_in_left_half)++;
+      if (is_right_colour(p)) (right_half ? c.right_in_right_half : c.right_in_left_half)++;
+    }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("T-pose from the front: upright, facing the camera, left side on the image's right") {
+  const Image img = golden("tpose_front", "--size 640x360");
+  REQUIRE(!img.empty());
+  const SideCounts c = count_sides(img);
+  MESSAGE("left-colour pixels: " << c.left_in_left_half << " | " << c.left_in_right_half
+                                 << ", right-colour pixels: " << c.right_in_left_half << " | "
+                                 << c.right_in_right_half);
+  // The actor's left (blue) is on the image's right, its right (orange) on the image's left.
+  CHECK(c.left_in_right_half > 200);
+  CHECK(c.left_in_left_half < c.left_in_right_half / 20);
+  CHECK(c.right_in_left_half > 200);
+  CHECK(c.right_in_right_half < c.right_in_left_half / 20);
+  // Upright: the arms (the widest coloured rows) are in the upper half, the feet low.
+  int widest_row = 0;
+  int widest = 0;
+  for (int y = 0; y < img.height; ++y) {
+    int first = -1, last = -1;
+    for (int x = 0; x < img.width; ++x)
+      if (is_left_colour(img.at(x, y)) || is_right_colour(img.at(x, y))) {
+        if (first < 0) first = x;
+        last = x;
+      }
+    if (first >= 0 && last - first > widest) {
+      widest = last - first;
+      widest_row = y;
+    }
+  }
+  CHECK(widest > img.width / 3);
+  CHECK(widest_row < img.height / 2);
+}
+
+TEST_CASE("left-hand close-up with sensor IDs") {
+  const Image img =
+      golden("left_hand_sensors", "--size 640x360 --camera left-hand --overlay sensor");
+  REQUIRE(!img.empty());
+  const SideCounts c = count_sides(img);
+  CHECK(c.left_in_left_half + c.left_in_right_half > 5000);  // the hand fills the view
+  CHECK(c.right_in_left_half + c.right_in_right_half == 0);  // nothing of the right side
+}
+
+TEST_CASE("T-pose with every panel open") {
+  golden("tpose_all_panels",
+         "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
+}
+
+TEST_CASE("boxing clip, frame 60, with the bone table") {
+  if (!mocap::test::have_shared_data()) return;
+  golden("boxing_f60_bones", "--size 800x450 --frame 60 --panels bones --select RightForeArm " +
+                                 shared_file("pn-354-boxing-176f.bvh"));
+}
+
+TEST_CASE("boxing clip, frame 60, right-hand close-up with bone IDs") {
+  if (!mocap::test::have_shared_data()) return;
+  golden("boxing_f60_right_hand",
+         "--size 640x360 --frame 60 --camera right-hand --overlay id --overlay-parts hands " +
+             shared_file("pn-354-boxing-176f.bvh"));
+}
+
+TEST_CASE("generic (non-Neuron) mixamo file with joint names") {
+  if (!mocap::test::have_shared_data()) return;
+  const Image img = golden("generic_mixamo_names", "--size 640x360 --overlay name " +
+                                                       shared_file("generic-mixamo-55j-zyx.bvh"));
+  REQUIRE(!img.empty());
+  const SideCounts c = count_sides(img);
+  // Left/Right from the joint names ("mixamorig:LeftArm"): both sides coloured, left on the right.
+  CHECK(c.left_in_right_half > c.left_in_left_half);
+  CHECK(c.right_in_left_half > c.right_in_right_half);
+}
+
+TEST_CASE("screenshots are deterministic: the same command gives the same bytes") {
+  const auto a = output_dir() / "determinism_a.png", b = output_dir() / "determinism_b.png";
+  const std::string args = " --size 320x180 --panels all --overlay sensor";
+  REQUIRE(run_viewer("--headless --screenshot '" + a.string() + "'" + args, "det_a").exit_code ==
+          0);
+  REQUIRE(run_viewer("--headless --screenshot '" + b.string() + "'" + args, "det_b").exit_code ==
+          0);
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string da((std::istreambuf_iterator<char>(fa)), std::istreambuf_iterator<char>());
+  const std::string db((std::istreambuf_iterator<char>(fb)), std::istreambuf_iterator<char>());
+  CHECK(!da.empty());
+  CHECK(da == db);
+}
+
+TEST_CASE("window mode without a display says so in one line and exits 1") {
+  const RunResult r = run_viewer("", "no_display", "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("--headless --screenshot OUT.png") != std::string::npos);
+  CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+}
+
+TEST_CASE("bad viewer options are clear errors") {
+  CHECK(run_viewer("--headless --screenshot x.png --panels bogus", "bad_panels").exit_code == 2);
+  CHECK(run_viewer("--headless --screenshot x.png --select NoSuchBone", "bad_select").exit_code ==
+        2);
+  CHECK(run_viewer("--headless", "headless_no_screenshot").exit_code == 2);
+  const RunResult missing = run_viewer(
+      "--headless --screenshot '" + (output_dir() / "missing.png").string() + "' /nonexistent.bvh",
+      "missing_file");
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.output.find("/nonexistent.bvh") != std::string::npos);
+  if (mocap::test::have_shared_data()) {
+    const RunResult r = run_viewer(
+        "--headless --screenshot x.png --frame 9999 " + shared_file("pn-354-boxing-176f.bvh"),
+        "bad_frame");
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find("176 frames") != std::string::npos);
+  }
+}
