@@ -52,7 +52,12 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
       if (ji.finger ? !settings_.overlay_hands : !settings_.overlay_body) continue;
       const bool selected = static_cast<int>(a) == scene.selected_avatar &&
                             static_cast<int>(j) == scene.selected_joint;
-      LabelItem item{p, nullptr, label_colour(ji.side, selected), selected ? 0 : 1, false};
+      LabelItem item{p,
+                     nullptr,
+                     label_colour(ji.side, selected),
+                     selected ? 0 : 1,
+                     false,
+                     static_cast<int>(label_items_.size())};
       switch (settings_.overlay) {
         case OverlayMode::Sensor:
           item.text = ji.sensor_label.c_str();
@@ -76,8 +81,11 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
       label_items_.push_back(item);
     }
   }
-  std::stable_sort(label_items_.begin(), label_items_.end(),
-                   [](const LabelItem& x, const LabelItem& y) { return x.priority < y.priority; });
+  // std::sort with the joint order as tie-break: stable, and unlike std::stable_sort it
+  // needs no temporary buffer (nothing allocated per frame).
+  std::sort(label_items_.begin(), label_items_.end(), [](const LabelItem& x, const LabelItem& y) {
+    return x.priority != y.priority ? x.priority < y.priority : x.order < y.order;
+  });
 
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float pad = 2.0f;

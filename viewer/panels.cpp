@@ -347,17 +347,17 @@ void Viewer::draw_bone_table(Scene& scene) {
         return col == 2 ? av.skeleton.joints[static_cast<std::size_t>(j)].name
                         : av.joints[static_cast<std::size_t>(j)].short_name;
       };
-      std::stable_sort(table_rows_.begin(), table_rows_.end(), [&](int a, int b) {
-        bool less;
-        if (column == 2 || column == 3)
-          less = name_of(a, column) < name_of(b, column);
-        else
-          less = value_of(a, column) < value_of(b, column);
-        if (descending) {
-          if (column == 2 || column == 3) return name_of(b, column) < name_of(a, column);
-          return value_of(b, column) < value_of(a, column);
+      // std::sort with the row as tie-break: stable without a temporary buffer.
+      std::sort(table_rows_.begin(), table_rows_.end(), [&](int a, int b) {
+        if (column == 2 || column == 3) {
+          const std::string& na = name_of(a, column);
+          const std::string& nb = name_of(b, column);
+          if (na != nb) return descending ? nb < na : na < nb;
+        } else {
+          const float va = value_of(a, column), vb = value_of(b, column);
+          if (va != vb) return descending ? vb < va : va < vb;
         }
-        return less;
+        return descending ? b < a : a < b;
       });
       specs->SpecsDirty = false;
     }

@@ -4,9 +4,13 @@
 #include <glad/gl.h>
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
 #include <numbers>
 
 #include "shaders/embedded_shaders.h"
@@ -71,7 +75,7 @@ void push_vertex(std::vector<float>& out, glm::vec3 p, glm::vec3 n) {
 // tapering to the child, so the direction of a bone reads at a glance (like Blender's
 // octahedral bones, but rounder).
 std::vector<float> bone_mesh_data() {
-  constexpr int kSegments = 10;
+  constexpr int kSegments = 8;
   const float profile_y[] = {0.0f, 0.14f, 1.0f};
   const float profile_r[] = {0.45f, 1.0f, 0.32f};
   std::vector<float> out;
@@ -115,7 +119,7 @@ std::vector<float> bone_mesh_data() {
 // A UV sphere laid out for the two-point instance form: y in 0..1 (start = centre - r,
 // end = centre + r), so the shader's normal scaling gives the true sphere normal.
 std::vector<float> sphere_mesh_data() {
-  constexpr int kRings = 10, kSegments = 16;
+  constexpr int kRings = 7, kSegments = 12;
   const float pi = std::numbers::pi_v<float>;
   auto point = [&](int ring, int seg) {
     const float theta = pi * ring / kRings, phi = 2.0f * pi * seg / kSegments;
@@ -167,6 +171,7 @@ SceneRenderer::~SceneRenderer() {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(1, &m->vertex_buffer);
     glDeleteBuffers(1, &m->instance_buffer);
+    glDeleteBuffers(1, &m->index_buffer);
   }
   glDeleteVertexArrays(1, &grid_vao_);
   glDeleteBuffers(1, &grid_buffer_);
@@ -177,7 +182,7 @@ SceneRenderer::~SceneRenderer() {
   }
 }
 
-bool SceneRenderer::init(std::string& error) {
+bool SceneRenderer::init(std::string& error, int samples) {
   solid_program_ = link("solid.vert", "solid.frag", error);
   if (!solid_program_) return false;
   grid_program_ = link("grid.vert", "grid.frag", error);
@@ -208,7 +213,7 @@ bool SceneRenderer::init(std::string& error) {
 
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  samples_ = max_samples >= 4 ? 4 : 0;
+  samples_ = samples > 1 ? std::min(samples, max_samples) : 0;
   bones_.reserve(256);
   joints_.reserve(256);
   bone_owners_.reserve(256);
@@ -216,14 +221,32 @@ bool SceneRenderer::init(std::string& error) {
   return true;
 }
 
-void SceneRenderer::make_mesh(Mesh& mesh, const std::vector<float>& data) {
-  mesh.vertex_count = static_cast<int>(data.size() / 6);
+void SceneRenderer::make_mesh(Mesh& mesh, const std::vector<float>& soup) {
+  // Triangle soup -> indexed mesh: llvmpipe shades each distinct vertex once per instance
+  // instead of once per corner, which is most of the GL cost of a frame here.
+  std::vector<float> vertices;
+  std::vector<std::uint16_t> indices;
+  std::map<std::array<float, 6>, std::uint16_t> seen;
+  for (std::size_t i = 0; i + 6 <= soup.size(); i += 6) {
+    std::array<float, 6> key;
+    std::copy(soup.begin() + static_cast<std::ptrdiff_t>(i),
+              soup.begin() + static_cast<std::ptrdiff_t>(i + 6), key.begin());
+    auto [it, inserted] = seen.try_emplace(key, static_cast<std::uint16_t>(vertices.size() / 6));
+    if (inserted) vertices.insert(vertices.end(), key.begin(), key.end());
+    indices.push_back(it->second);
+  }
+  mesh.index_count = static_cast<int>(indices.size());
   glGenVertexArrays(1, &mesh.vao);
   glGenBuffers(1, &mesh.vertex_buffer);
+  glGenBuffers(1, &mesh.index_buffer);
   glGenBuffers(1, &mesh.instance_buffer);
   glBindVertexArray(mesh.vao);
   glBindBuffer(GL_ARRAY_BUFFER, mesh.vertex_buffer);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)),
+               vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.index_buffer);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint16_t)), indices.data(),
                GL_STATIC_DRAW);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
@@ -324,6 +347,15 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
                          const glm::vec3& grid_centre) {
   stats_.draw_calls = 0;
   if (fb.x <= 0 || fb.y <= 0) return;
+  using PassClock = std::chrono::steady_clock;
+  auto pass_start = PassClock::now();
+  auto end_pass = [&](int pass) {
+    if (!profile_passes_) return;
+    glFinish();
+    const auto now = PassClock::now();
+    stats_.pass_ms[pass] = std::chrono::duration<double, std::milli>(now - pass_start).count();
+    pass_start = now;
+  };
   ensure_target(fb);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ ? msaa_fbo_ : 0);
   glViewport(0, 0, fb.x, fb.y);
@@ -336,6 +368,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   viewport.z = std::max(viewport.z, 1);
   viewport.w = std::max(viewport.w, 1);
   glViewport(viewport.x, viewport.y, viewport.z, viewport.w);
+  end_pass(0);
 
   const glm::mat4 view_proj =
       camera.projection(static_cast<float>(viewport.z) / static_cast<float>(viewport.w)) *
@@ -357,6 +390,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   glBindVertexArray(grid_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 6);
   ++stats_.draw_calls;
+  end_pass(1);
 
   upload(bone_mesh_, bones_);
   upload(sphere_mesh_, joints_);
@@ -370,7 +404,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
                                          0.45f * camera.right() + glm::vec3(0.0f, 0.4f, 0.0f));
   glUniform3fv(u_solid_light_, 1, glm::value_ptr(light));
 
-  // Ground projection: the skeleton flattened onto y = 0, every pixel darkened once
+  // Ground projection: the bones flattened onto y = 0, every pixel darkened once
   // (stencil), so height above the ground can be read.
   glDisable(GL_DEPTH_TEST);
   glEnable(GL_STENCIL_TEST);
@@ -380,13 +414,13 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   glUniform1f(u_solid_ground_, 0.0f);
   glUniform4f(u_solid_shadow_colour_, 0.0f, 0.0f, 0.0f, 0.45f);
   glBindVertexArray(bone_mesh_.vao);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, bone_mesh_.vertex_count,
-                        static_cast<GLsizei>(bones_.size()));
-  glBindVertexArray(sphere_mesh_.vao);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, sphere_mesh_.vertex_count,
-                        static_cast<GLsizei>(joints_.size()));
-  stats_.draw_calls += 2;
+  glDrawElementsInstanced(GL_TRIANGLES, bone_mesh_.index_count, GL_UNSIGNED_SHORT, nullptr,
+                          static_cast<GLsizei>(bones_.size()));
+  // (Bones only: the joints' shadows hide under theirs, and on llvmpipe every instance of
+  // this pass costs about as much as a drawn one.)
+  ++stats_.draw_calls;
   glDisable(GL_STENCIL_TEST);
+  end_pass(2);
 
   // The skeleton: opaque, depth-tested.
   glDisable(GL_BLEND);
@@ -394,13 +428,14 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   glDepthMask(GL_TRUE);
   glUniform1i(u_solid_shadow_, 0);
   glBindVertexArray(bone_mesh_.vao);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, bone_mesh_.vertex_count,
-                        static_cast<GLsizei>(bones_.size()));
+  glDrawElementsInstanced(GL_TRIANGLES, bone_mesh_.index_count, GL_UNSIGNED_SHORT, nullptr,
+                          static_cast<GLsizei>(bones_.size()));
   glBindVertexArray(sphere_mesh_.vao);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, sphere_mesh_.vertex_count,
-                        static_cast<GLsizei>(joints_.size()));
+  glDrawElementsInstanced(GL_TRIANGLES, sphere_mesh_.index_count, GL_UNSIGNED_SHORT, nullptr,
+                          static_cast<GLsizei>(joints_.size()));
   stats_.draw_calls += 2;
   glBindVertexArray(0);
+  end_pass(3);
 
   if (samples_) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
@@ -408,6 +443,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
     glBlitFramebuffer(0, 0, fb.x, fb.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
+  end_pass(4);
   glViewport(0, 0, fb.x, fb.y);
   glDisable(GL_DEPTH_TEST);
 }

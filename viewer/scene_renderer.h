@@ -28,6 +28,9 @@ struct SolidOwner {
 struct RenderStats {
   int draw_calls = 0;
   std::size_t bones = 0, joints = 0;
+  // With set_profile_passes(true): wall time of clear, grid, shadow, solids, MSAA resolve,
+  // each ended by glFinish (so only for measuring; it serialises the pipeline).
+  double pass_ms[5] = {0, 0, 0, 0, 0};
 };
 
 class SceneRenderer {
@@ -37,7 +40,8 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
   ~SceneRenderer();
 
-  bool init(std::string& error);  // needs a current GL context
+  // Needs a current GL context. `samples`: MSAA of the 3D view, 0 for none.
+  bool init(std::string& error, int samples = 4);
   // CPU half: instance lists from the scene's poses (no GL calls).
   void build(const Scene& scene);
   // GPU half: uploads instances and draws into the default framebuffer (through an MSAA
@@ -52,11 +56,12 @@ class SceneRenderer {
   const std::vector<SolidOwner>& joint_owners() const { return joint_owners_; }
   const RenderStats& stats() const { return stats_; }
   int msaa_samples() const { return samples_; }
+  void set_profile_passes(bool on) { profile_passes_ = on; }
 
  private:
   struct Mesh {
-    unsigned vao = 0, vertex_buffer = 0, instance_buffer = 0;
-    int vertex_count = 0;
+    unsigned vao = 0, vertex_buffer = 0, index_buffer = 0, instance_buffer = 0;
+    int index_count = 0;
     std::size_t instance_capacity = 0;
   };
   void make_mesh(Mesh& mesh, const std::vector<float>& interleaved);
@@ -69,6 +74,7 @@ class SceneRenderer {
   unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
   glm::ivec2 target_size_{0, 0};
   int samples_ = 0;
+  bool profile_passes_ = false;
 
   std::vector<SolidInstance> bones_, joints_;
   std::vector<SolidOwner> bone_owners_, joint_owners_;

@@ -104,15 +104,17 @@ Viewer::Viewer(RenderBackend& backend, ViewerSettings settings)
 
 Viewer::~Viewer() {
   if (!imgui_) return;
+  ImGui::SetCurrentContext(imgui_);
   if (initialised_) ImGui_ImplOpenGL3_Shutdown();
   backend_.imgui_shutdown();
   ImGui::DestroyContext(imgui_);
 }
 
 bool Viewer::init(std::string& error) {
-  if (!renderer_.init(error)) return false;
+  if (!renderer_.init(error, settings_.msaa_samples)) return false;
   IMGUI_CHECKVERSION();
   imgui_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(imgui_);  // CreateContext only does that for the first context
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // window layout is not persisted: the command line decides
   ImGui::StyleColorsDark();
@@ -296,6 +298,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
                                 float delta_seconds) {
   requests_.clear();
   const auto t0 = Clock::now();
+  ImGui::SetCurrentContext(imgui_);
   backend_.poll_events();
   if (settings_.deterministic) delta_seconds = 1.0f / 60.0f;
   smoothed_dt_ += (std::max(delta_seconds, 1e-4f) - smoothed_dt_) * 0.1f;

@@ -50,6 +50,7 @@ class Viewer {
   OrbitCamera& camera() { return camera_; }
   const FrameTimings& timings() const { return timings_; }
   const SceneRenderer& renderer() const { return renderer_; }
+  SceneRenderer& renderer() { return renderer_; }
   void apply_camera_preset(CameraPreset preset, const Scene& scene);
   void frame_all(const Scene& scene);
   // Selects a joint and scrolls the bone table to it.
@@ -106,6 +107,7 @@ class Viewer {
     ImU32 colour;
     int priority;  // lower first
     bool dim;
+    int order;  // submission order, the tie-break of the sort
   };
   std::vector<LabelItem> label_items_;
   std::vector<ImVec4> placed_rects_;  // x0, y0, x1, y1

@@ -31,6 +31,7 @@ struct ViewerSettings {
   PanelSet panels;
   CameraPreset camera = CameraPreset::Front;
   bool follow_hips = false;
+  int msaa_samples = 4;  // multisampling of the 3D view (0: off)
   // Screenshots: fixed frame time and no measured timings, so the image is reproducible.
   bool deterministic = false;
 };

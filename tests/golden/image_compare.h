@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -108,10 +109,12 @@ inline void check_golden(const std::string& name, const std::filesystem::path& a
     const auto diff_out = output_dir() / (name + ".diff.png");
     save_png(actual_out, actual);
     if (r.same_size) save_png(diff_out, diff);
-    MESSAGE(name << ": " << (r.same_size ? "" : "size differs; ") << r.differing << " of "
-                 << r.total << " pixels differ by more than " << channel_tolerance
-                 << " counts (max " << r.max_difference << "); actual: " << actual_out.string()
-                 << (r.same_size ? ", diff: " + diff_out.string() : std::string()));
+    std::ostringstream text;  // built apart: doctest's stream prints a ternary's char* as a pointer
+    text << name << ": " << (r.same_size ? "" : "size differs; ") << r.differing << " of "
+         << r.total << " pixels differ by more than " << channel_tolerance << " counts (max "
+         << r.max_difference << "); actual: " << actual_out.string();
+    if (r.same_size) text << ", diff: " << diff_out.string();
+    MESSAGE(text.str());
   }
   CHECK_MESSAGE(pass, name << " differs from its baseline " << baseline_path.string());
 }
