@@ -44,6 +44,24 @@ std::optional<float> ray_capsule(const Ray& ray, const glm::vec3& a, const glm::
   return ray_sphere(ray, closest, radius);
 }
 
+float bone_profile(float s) {
+  // Matches bone_mesh_data() in scene_renderer.cpp: 0.45 at the joint, 1 at 14 %, 0.32 at the end.
+  s = std::clamp(s, 0.0f, 1.0f);
+  return s < 0.14f ? 0.45f + (1.0f - 0.45f) * (s / 0.14f)
+                   : 1.0f + (0.32f - 1.0f) * ((s - 0.14f) / 0.86f);
+}
+
+std::optional<float> ray_bone(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
+                              float radius) {
+  const glm::vec3 d = b - a;
+  const glm::vec3 r = ray.origin - a;
+  const float dd = glm::dot(d, d), dr = glm::dot(d, ray.direction), rd = glm::dot(r, d),
+              rr = glm::dot(r, ray.direction);
+  const float denom = dd - dr * dr;
+  const float s = std::clamp(denom > 1e-8f ? (rd - rr * dr) / denom : 0.0f, 0.0f, 1.0f);
+  return ray_sphere(ray, a + d * s, radius * bone_profile(s));
+}
+
 std::optional<SolidOwner> pick(const SceneRenderer& renderer, const Ray& ray) {
   std::optional<SolidOwner> best;
   float best_t = 1e30f;
@@ -58,8 +76,8 @@ std::optional<SolidOwner> pick(const SceneRenderer& renderer, const Ray& ray) {
   }
   const auto& bones = renderer.bones();
   for (std::size_t i = 0; i < bones.size(); ++i) {
-    if (auto t = ray_capsule(ray, glm::vec3(bones[i].start_radius), glm::vec3(bones[i].end),
-                             bones[i].start_radius.w);
+    if (auto t = ray_bone(ray, glm::vec3(bones[i].start_radius), glm::vec3(bones[i].end),
+                          bones[i].start_radius.w);
         t && *t < best_t) {
       best_t = *t;
       best = renderer.bone_owners()[i];

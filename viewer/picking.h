@@ -20,6 +20,10 @@ Ray screen_ray(const glm::mat4& view_proj, glm::vec2 pixel, glm::vec2 viewport);
 std::optional<float> ray_sphere(const Ray& ray, const glm::vec3& centre, float radius);
 std::optional<float> ray_capsule(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
                                  float radius);
+// The same against a drawn bone: its radius follows the bone mesh's taper along a -> b.
+std::optional<float> ray_bone(const Ray& ray, const glm::vec3& a, const glm::vec3& b, float radius);
+// The bone mesh's radius profile (fraction of the bone radius) at `s` in 0..1 along it.
+float bone_profile(float s);
 // The nearest solid the ray hits among the renderer's last-built instances.
 std::optional<SolidOwner> pick(const SceneRenderer& renderer, const Ray& ray);
 

@@ -130,8 +130,15 @@ void Avatar::set_skeleton(Skeleton s) {
     thinnest[static_cast<std::size_t>(p)] = std::min(thinnest[static_cast<std::size_t>(p)], r);
   }
   joint_radius.assign(skeleton.joints.size(), 0.0f);
-  for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     joint_radius[j] = 1.3f * (thinnest[j] < 1e29f ? thinnest[j] : bone_radius(0.0f));
+    // ...but never thinner than the tapered end of the bone arriving here (the mesh ends at
+    // 0.32 of its radius), so the wrist sphere shows and wins a pick over the forearm.
+    const int p = skeleton.joints[j].parent;
+    if (p >= 0 && !joints[static_cast<std::size_t>(p)].hidden)
+      joint_radius[j] =
+          std::max(joint_radius[j], 0.36f * bone_radius(glm::length(skeleton.joints[j].offset)));
+  }
 }
 
 float Avatar::bone_radius(float length) const {

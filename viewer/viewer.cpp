@@ -237,6 +237,26 @@ void Viewer::update_view_rect() {
   view_rect_ = glm::vec4(0.0f, 0.0f, std::max(w, 16.0f), std::max(h, 16.0f));
 }
 
+glm::mat4 Viewer::view_projection() const {
+  return camera_.projection(view_aspect()) * camera_.view();
+}
+
+glm::vec2 Viewer::project(const glm::vec3& world) const {
+  const glm::vec4 clip = view_projection() * glm::vec4(world, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return {view_rect_.x + (ndc.x * 0.5f + 0.5f) * view_rect_.z,
+          view_rect_.y + (0.5f - ndc.y * 0.5f) * view_rect_.w};
+}
+
+std::optional<SolidOwner> Viewer::pick_at(glm::vec2 p) const {
+  if (p.x < view_rect_.x || p.y < view_rect_.y || p.x > view_rect_.x + view_rect_.z ||
+      p.y > view_rect_.y + view_rect_.w)
+    return std::nullopt;
+  const Ray ray = screen_ray(view_projection(), p - glm::vec2(view_rect_.x, view_rect_.y),
+                             glm::vec2(view_rect_.z, view_rect_.w));
+  return pick(renderer_, ray);
+}
+
 float Viewer::view_aspect() const {
   return view_rect_.z / std::max(view_rect_.w, 1.0f);
 }
@@ -258,11 +278,8 @@ void Viewer::handle_input(Scene& scene) {
       camera_.pan(io.MouseDelta.x, io.MouseDelta.y, rect.w);
     if (io.MouseWheel != 0.0f) camera_.zoom(io.MouseWheel);
     // A click (press and release without dragging) picks.
-    if (io.MouseReleased[0] && io.MouseDragMaxDistanceSqr[0] <= 9.0f && rect.z > 0 && rect.w > 0) {
-      const glm::mat4 vp = camera_.projection(view_aspect()) * camera_.view();
-      const Ray ray = screen_ray(vp, {io.MousePos.x - rect.x, io.MousePos.y - rect.y},
-                                 glm::vec2(rect.z, rect.w));
-      if (auto hit = pick(renderer_, ray))
+    if (io.MouseReleased[0] && io.MouseDragMaxDistanceSqr[0] <= 9.0f) {
+      if (auto hit = pick_at({io.MousePos.x, io.MousePos.y}))
         select(scene, hit->avatar, hit->joint);
       else
         scene.selected_joint = -1;

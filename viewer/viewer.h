@@ -7,6 +7,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,12 @@ class Viewer {
   SceneRenderer& renderer() { return renderer_; }
   void apply_camera_preset(CameraPreset preset, const Scene& scene);
   void frame_all(const Scene& scene);
+  // The 3D view's rectangle (display coordinates: x, y, w, h) and its view-projection.
+  const glm::vec4& view_rect() const { return view_rect_; }
+  glm::mat4 view_projection() const;
+  // Where a display point falls on screen, and what solid is under it (the last frame's).
+  glm::vec2 project(const glm::vec3& world) const;
+  std::optional<SolidOwner> pick_at(glm::vec2 display_point) const;
   // Selects a joint and scrolls the bone table to it.
   void select(Scene& scene, int avatar, int joint);
 
