@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   cli.add_flag("--udp", o.udp, "live: receive UDP datagrams on PORT instead of TCP");
   cli.add_flag("--demo", o.demo, "start the built-in sender with the demo clip and connect to it");
   cli.add_option("--record", o.record, "record every received frame to OUT.bvh");
-  cli.add_option("--duration", o.duration, "headless live runs: stop after S seconds");
+  cli.add_option("--duration", o.duration,
+                 "stop after S seconds (headless live runs; a window closes by itself)");
   cli.add_flag("--headless", o.headless,
                "render offscreen through OSMesa (no window, no X server); with --screenshot");
   cli.add_option("--screenshot", o.screenshot, "render to OUT.png and exit");

@@ -200,9 +200,12 @@ int run_viewer(const ViewerOptions& o) {
   }
 
   using Clock = std::chrono::steady_clock;
-  auto last = Clock::now();
+  const auto start = Clock::now();
+  auto last = start;
   for (;;) {
     const auto now = Clock::now();
+    // --duration S: close the window by itself (smoke tests of the window path).
+    if (o.duration > 0 && std::chrono::duration<double>(now - start).count() >= o.duration) break;
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
     if (playback.have_clip && scene.playing && playback.clip.frame_count > 1) {

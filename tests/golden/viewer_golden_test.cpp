@@ -188,3 +188,37 @@ TEST_CASE("bad viewer options are clear errors") {
     CHECK(r.output.find("176 frames") != std::string::npos);
   }
 }
+
+TEST_CASE("the GLFW window path (under Xvfb) renders the same image as OSMesa") {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+    MESSAGE("SKIPPED: xvfb-run is not installed");
+    return;
+  }
+  const auto window_png = output_dir() / "window_tpose.png";
+  const auto headless_png = output_dir() / "window_tpose_headless.png";
+  const std::string args = " --size 320x180 --overlay sensor --panels status";
+  const RunResult w = run_viewer("--screenshot '" + window_png.string() + "'" + args, "window",
+                                 "xvfb-run -a -s '-screen 0 640x480x24' ");
+  INFO("window run said: " << w.output);
+  REQUIRE(w.exit_code == 0);
+  REQUIRE(run_viewer("--headless --screenshot '" + headless_png.string() + "'" + args,
+                     "window_headless")
+              .exit_code == 0);
+  const Image a = mocap::test::load_png(window_png), b = mocap::test::load_png(headless_png);
+  const auto r = mocap::test::compare_images(a, b, 16);
+  CHECK(r.same_size);
+  CHECK(r.fraction() < 0.005);
+}
+
+TEST_CASE("the window plays a clip and closes after --duration") {
+  if (!mocap::test::have_shared_data()) return;
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+    MESSAGE("SKIPPED: xvfb-run is not installed");
+    return;
+  }
+  const RunResult r =
+      run_viewer("--duration 1.5 --size 640x360 " + shared_file("pn-354-boxing-176f.bvh"),
+                 "window_play", "timeout 30 xvfb-run -a -s '-screen 0 640x480x24' ");
+  INFO("window run said: " << r.output);
+  CHECK(r.exit_code == 0);
+}
