@@ -8,6 +8,19 @@ if(MOCAP_BUILD_VIEWER)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)
 endif()
 
+# App-level pieces shared by mocap-viewer and the in-process tests: the live wiring
+# (live_*.cpp, needs the viewer) and the demo sender (demo_*.cpp).
+file(GLOB MOCAP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/demo_*.cpp)
+add_library(mocap_app STATIC ${MOCAP_APP_SOURCES})
+target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mocap_app PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
+if(MOCAP_BUILD_VIEWER)
+  target_link_libraries(mocap_app PUBLIC mocap_viewer)
+  target_compile_definitions(mocap_app PUBLIC MOCAP_HAVE_VIEWER=1)
+endif()
+target_link_libraries(mocap-viewer PRIVATE mocap_app)
+
 file(GLOB MOCAP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)
 if(MOCAP_SIM_SOURCES)
   add_executable(mocap-stream-sim ${MOCAP_SIM_SOURCES})

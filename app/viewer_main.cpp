@@ -23,6 +23,16 @@ int main(int argc, char** argv) {
   cli.add_option("--record", o.record, "record every received frame to OUT.bvh");
   cli.add_option("--duration", o.duration,
                  "stop after S seconds (headless live runs; a window closes by itself)");
+  cli.add_option("--demo-avatars", o.demo_avatars, "--demo: the sender streams N avatars (1-8)")
+      ->check(CLI::Range(1, 8));
+  cli.add_option("--avatars", o.avatars, "several avatars: side-by-side|in-place")
+      ->check(CLI::IsMember({"side-by-side", "in-place"}));
+  cli.add_option("--health-frozen-s", o.health_frozen_s,
+                 "sensor health: a sensor unchanged this many seconds is frozen (default 1)")
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--health-jump-dps", o.health_jump_dps,
+                 "sensor health: a bone faster than this (deg/s) jumped (default 1500)")
+      ->check(CLI::PositiveNumber);
   cli.add_flag("--headless", o.headless,
                "render offscreen through OSMesa (no window, no X server); with --screenshot");
   cli.add_option("--screenshot", o.screenshot, "render to OUT.png and exit");

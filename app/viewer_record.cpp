@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "app/demo_source.h"
 #include "app/viewer_options.h"
 #include "stream/bvh_reader.h"
 #include "stream/neuron_skeleton.h"
@@ -66,13 +67,8 @@ int run_headless_record(const ViewerOptions& o) {
 
   std::unique_ptr<StreamServer> demo;
   if (o.demo) {
-    ServerOptions s;
-    s.port = 0;
-    s.loop = true;
-    s.rate_hz = 60.0;
     try {
-      demo = std::make_unique<StreamServer>(make_synthetic_clip(180, 600, 1.0 / 60.0), s);
-      demo->start();
+      demo = start_demo_server(o.demo_avatars);  // the embedded demo clip, looping
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: cannot start the demo sender: %s\n", e.what());
       return 1;

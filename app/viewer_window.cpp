@@ -20,6 +20,7 @@ int run_viewer(const ViewerOptions&) {
 #include <filesystem>
 #include <string>
 
+#include "app/live_source.h"
 #include "stream/neuron_skeleton.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
@@ -66,6 +67,7 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
     return false;
   }
   s.deterministic = screenshot;
+  s.avatars_side_by_side = o.avatars != "in-place";
   return true;
 }
 
@@ -95,6 +97,66 @@ struct Playback {
   std::size_t frame = 0;
   double accumulated = 0.0;
 };
+
+#ifdef MOCAP_HAVE_BVH_READER
+// The Connection panel's "Open take": plays the file just recorded (a recording cut short
+// is read as far as it goes).
+bool open_take(const std::string& path, viewer::Scene& scene, Playback& playback,
+               std::string& error) {
+  try {
+    BvhReadOptions options;
+    options.recover = true;
+    playback.clip = read_bvh_file(path, options);
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  playback.have_clip = true;
+  playback.frame = 0;
+  playback.accumulated = 0.0;
+  scene.avatars.resize(1);
+  viewer::Avatar& avatar = scene.avatars[0];
+  avatar.offset = glm::vec3(0.0f);
+  avatar.colour = glm::vec3(0.82f, 0.82f, 0.80f);  // Avatar's default
+  avatar.health_checked = false;
+  avatar.name = std::filesystem::path(path).stem().string();
+  avatar.set_skeleton(playback.clip.skeleton);
+  if (playback.clip.frame_count > 0) avatar.set_values(playback.clip.frame(0));
+  scene.selected_avatar = 0;
+  scene.selected_joint = -1;
+  scene.source = "file " + std::filesystem::path(path).filename().string();
+  scene.frame_count = playback.clip.frame_count;
+  scene.frame_index = 0;
+  scene.playing = playback.clip.frame_count > 1;
+  return true;
+}
+#endif
+
+// The live source of this run: --connect / --demo connect at once; a window always has
+// one (its Connection panel connects on request); a plain screenshot has none.
+std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string& error) {
+  if (!o.demo && o.connect.empty() && !o.screenshot.empty()) return nullptr;
+  LiveOptions options;
+  if (o.udp) options.config.transport = Transport::Udp;
+  if (!o.connect.empty()) {
+    const auto parsed = parse_endpoint(o.connect, options.config);
+    if (!parsed) {
+      error = "--connect expects HOST:PORT, got '" + o.connect + "'";
+      return nullptr;
+    }
+    options.config = *parsed;
+  }
+  options.connect_on_start = o.demo || !o.connect.empty();
+  options.demo_avatars = o.demo ? o.demo_avatars : 0;
+  options.health.freeze_seconds = o.health_frozen_s;
+  options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
+  try {
+    return std::make_unique<LiveSource>(options);
+  } catch (const std::exception& e) {
+    error = std::string("cannot start the demo sender: ") + e.what();
+    return nullptr;
+  }
+}
 
 }  // namespace
 
@@ -183,11 +245,33 @@ int run_viewer(const ViewerOptions& o) {
     return 1;
   }
   if (scene.selected_joint >= 0) view.select(scene, 0, scene.selected_joint);
-  viewer::ConnectionView connection;  // no live client wired here: shows "disconnected"
+  viewer::ConnectionView connection;  // without a live source: shows "disconnected"
+  std::unique_ptr<LiveSource> live = make_live_source(o, error);
+  if (!live && !error.empty()) {
+    std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
+    return 2;
+  }
+  if (live && live->drives_scene()) playback.have_clip = false;
 
   if (!o.screenshot.empty()) {
+    if (live) {
+      // The first live frames (and --duration S more of the stream), then the picture.
+      const double timeout = 5.0 + std::max(0.0, o.duration);
+      if (!live->wait_for_frames(scene, view.settings(), connection, std::max(0.0, o.duration),
+                                 timeout)) {
+        const ClientStatus& s = live->client().status();
+        std::fprintf(stderr, "mocap-viewer: no live frames from %s within %.0f s (%s%s%s)\n",
+                     live->source_text().c_str(), timeout,
+                     std::string(to_string(s.state)).c_str(), s.reason[0] ? ": " : "",
+                     s.reason.data());
+        return 1;
+      }
+    }
     // ImGui tables settle on their second frame: render three, then read the third.
-    for (int i = 0; i < 3; ++i) view.frame(scene, connection, 1.0f / 60.0f);
+    for (int i = 0; i < 3; ++i) {
+      if (live) live->update(scene, view.settings(), connection);
+      view.frame(scene, connection, 1.0f / 60.0f);
+    }
     std::vector<unsigned char> rgba;
     glm::ivec2 size;
     view.read_pixels(rgba, size);
@@ -202,6 +286,8 @@ int run_viewer(const ViewerOptions& o) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last = start;
+  std::size_t framed_avatars = scene.avatars.size();
+  bool framed_side_by_side = view.settings().avatars_side_by_side;
   for (;;) {
     const auto now = Clock::now();
     // --duration S: close the window by itself (smoke tests of the window path).
@@ -215,23 +301,46 @@ int run_viewer(const ViewerOptions& o) {
         playback.accumulated -= frame_time;
         playback.frame = (playback.frame + 1) % playback.clip.frame_count;
       }
-      avatar.set_values(playback.clip.frame(playback.frame));
+      scene.avatars[0].set_values(playback.clip.frame(playback.frame));
       scene.frame_index = playback.frame;
+    }
+    if (live) {
+      live->update(scene, view.settings(), connection);
+      // More avatars (or another arrangement): frame them all again.
+      if (scene.avatars.size() != framed_avatars ||
+          view.settings().avatars_side_by_side != framed_side_by_side) {
+        framed_avatars = scene.avatars.size();
+        framed_side_by_side = view.settings().avatars_side_by_side;
+        if (framed_avatars > 1) view.apply_camera_preset(view.settings().camera, scene);
+      }
     }
     const viewer::UiRequests& req = view.frame(scene, connection, static_cast<float>(dt));
     if (req.quit) break;
+    if (live) {
+      live->handle(req, view.settings());
+      if (req.connect) playback.have_clip = false;  // live drives the scene again
+    }
+#ifdef MOCAP_HAVE_BVH_READER
+    if (req.open_take) {
+      if (open_take(*req.open_take, scene, playback, error)) {
+        if (live) live->release_scene();
+      } else {
+        std::fprintf(stderr, "mocap-viewer: cannot open the take: %s\n", error.c_str());
+      }
+    }
+#endif
     if (req.toggle_pause && playback.have_clip) scene.playing = !scene.playing;
     if (req.step_frames && playback.have_clip && playback.clip.frame_count > 0) {
       scene.playing = false;
       const std::size_t n = playback.clip.frame_count;
       playback.frame = (playback.frame + n + static_cast<std::size_t>(req.step_frames + n)) % n;
-      avatar.set_values(playback.clip.frame(playback.frame));
+      scene.avatars[0].set_values(playback.clip.frame(playback.frame));
       scene.frame_index = playback.frame;
     }
-    if ((req.order || req.variant) && !playback.have_clip) {
+    if ((req.order || req.variant) && !playback.have_clip && !(live && live->drives_scene())) {
       // The T-pose stands for the live layout: rebuild it with the new names / order.
       const auto& s = view.settings();
-      avatar.set_skeleton(neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
+      scene.avatars[0].set_skeleton(neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
       scene.source = "T-pose (" + std::string(to_string(s.variant)) + ", no data)";
       scene.selected_joint = -1;
     }

@@ -145,7 +145,10 @@ Sample sample_at(float u, const Rhythm& r) {
   // Elbows bend the forearm forward: +Y on the right, -Y on the left.
   const glm::quat fore_right = aa(kY, 20.0f + 0.6f * forward_right);
   const glm::quat fore_left = aa(kY, -(20.0f + 0.6f * forward_left));
-  const glm::quat wrist_right = aa(curl_axis(16), 10.0f), wrist_left = aa(curl_axis(39), 10.0f);
+  // Wrists flex a little with the swing: a real sensor never holds perfectly still, and a
+  // constant one is what the viewer's sensor health check flags as frozen.
+  const glm::quat wrist_right = aa(curl_axis(16), 10.0f - 5.0f * sway);
+  const glm::quat wrist_left = aa(curl_axis(39), 10.0f + 5.0f * sway);
 
   // The wave: the right upper arm rolls so the elbow bends upward, rises to the side, and
   // the forearm sways in the frontal plane with the palm facing forward.

@@ -66,6 +66,12 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
             item.priority = selected ? 0 : 2;
             item.colour = IM_COL32(150, 150, 150, 170);
           }
+          // A flagged sensor's label in its alert colour, placed first so it always shows.
+          if (j < av.alerts.size() && av.alerts[j] != JointAlert::None && !selected) {
+            item.colour = av.alerts[j] == JointAlert::Jump ? IM_COL32(255, 70, 70, 255)
+                                                           : IM_COL32(230, 90, 255, 255);
+            item.priority = 0;
+          }
           break;
         case OverlayMode::Id:
           item.text = ji.id_label.c_str();

@@ -93,8 +93,9 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
       std::snprintf(record_buffer_, sizeof record_buffer_, "%s", c.record_path.c_str());
     connection_fields_loaded_ = true;
   }
-  const bool live =
-      c.state == ConnectionView::State::Connected || c.state == ConnectionView::State::Connecting;
+  const bool live = c.state == ConnectionView::State::Connected ||
+                    c.state == ConnectionView::State::Connecting ||
+                    c.state == ConnectionView::State::Retrying;
   if (ImGui::InputText("host", host_buffer_, sizeof host_buffer_)) requests_.host = host_buffer_;
   if (ImGui::InputInt("port", &port_value_)) {
     port_value_ = std::clamp(port_value_, 1, 65535);
@@ -113,7 +114,8 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
   const ImVec4 state_colour =
       c.state == ConnectionView::State::Connected ? ImVec4(0.4f, 0.9f, 0.4f, 1)
       : c.state == ConnectionView::State::Error   ? ImVec4(1, 0.4f, 0.35f, 1)
-                                                  : ImVec4(0.8f, 0.8f, 0.8f, 1);
+      : c.state == ConnectionView::State::Retrying ? ImVec4(1, 0.7f, 0.3f, 1)
+                                                   : ImVec4(0.8f, 0.8f, 0.8f, 1);
   ImGui::TextColored(state_colour, "%.*s", static_cast<int>(to_string(c.state).size()),
                      to_string(c.state).data());
   if (!c.available) {
@@ -121,7 +123,9 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
     ImGui::TextDisabled("(no live client in this run)");
   }
   if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", c.error.c_str());
+  if (c.available) draw_live_state(c);
   ImGui::Text("%.1f frames/s  %.1f kB/s", c.frames_per_second, c.bytes_per_second / 1000.0);
+  if (c.available) draw_network_health(c);
   ImGui::Text("%llu frames, %llu bytes", static_cast<unsigned long long>(c.frames_total),
               static_cast<unsigned long long>(c.bytes_total));
   ImGui::Text("format: %s", c.format.empty() ? "-" : c.format.c_str());
@@ -139,6 +143,7 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
     ImGui::TextUnformatted("avatars:");
     for (const std::string& a : c.avatars) ImGui::BulletText("%s", a.c_str());
   }
+  if (c.available) draw_sensor_flags(c);
   ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
   if (!c.recording) {
     if (ImGui::Button("Start recording")) {
@@ -150,10 +155,11 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC");
   }
+  if (c.available) draw_recording_details(c);
   ImGui::End();
 }
 
-void Viewer::draw_settings_panel(const Scene& scene) {
+void Viewer::draw_settings_panel(Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   // Bottom-left, above the status line; the connection panel takes the top-left.
   const float bottom = display.y - 8.0f - (settings_.panels.status ? status_line_height() : 0.0f);
@@ -220,6 +226,7 @@ void Viewer::draw_settings_panel(const Scene& scene) {
   ImGui::Checkbox("follow hips", &settings_.follow_hips);
   ImGui::SameLine();
   if (ImGui::SmallButton("frame (F)")) frame_all(scene);
+  if (scene.avatars.size() > 1) draw_avatar_settings(scene);
   ImGui::Separator();
   ImGui::Checkbox("connection", &settings_.panels.connection);
   ImGui::SameLine();
@@ -291,7 +298,10 @@ void Viewer::draw_bone_table(Scene& scene) {
       any_position |= !is_rotation(c);
   }
   const bool metres = settings_.units == Units::Metres;
-  const int columns = any_position ? 11 : 8;
+  // Live data: a health column (sensor health check) at the end.
+  const bool health = av.health_checked && av.alerts.size() == av.skeleton.joints.size();
+  const int health_column = any_position ? 11 : 8;
+  const int columns = health_column + (health ? 1 : 0);
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_ScrollX | ImGuiTableFlags_Resizable |
@@ -309,6 +319,7 @@ void Viewer::draw_bone_table(Scene& scene) {
       ImGui::TableSetupColumn(metres ? "Yposition (m)" : "Yposition");
       ImGui::TableSetupColumn(metres ? "Zposition (m)" : "Zposition");
     }
+    if (health) ImGui::TableSetupColumn("health");
     ImGui::TableHeadersRow();
 
     // Rows that pass the filter, then sorted by the clicked column (values re-sort every
@@ -334,6 +345,8 @@ void Viewer::draw_bone_table(Scene& scene) {
         const JointInfo& ji = av.joints[static_cast<std::size_t>(j)];
         if (col == 1) return static_cast<float>(ji.bone_id);
         if (col == 4) return ji.sensor_id ? static_cast<float>(ji.sensor_id) : 1e9f;
+        if (health && col == health_column)
+          return static_cast<float>(av.alerts[static_cast<std::size_t>(j)]);
         if (col >= 5) {
           const ChannelSlots slots = slots_of(av.skeleton.joints[static_cast<std::size_t>(j)]);
           const int slot = col < 8 ? slots.rotation[col - 5] : slots.position[col - 8];
@@ -384,7 +397,12 @@ void Viewer::draw_bone_table(Scene& scene) {
         const JointInfo& ji = av.joints[static_cast<std::size_t>(j)];
         const ChannelSlots slots = slots_of(joint);
         const bool selected = avatar_index == scene.selected_avatar && j == scene.selected_joint;
+        const JointAlert alert = health ? av.alerts[static_cast<std::size_t>(j)] : JointAlert::None;
         ImGui::TableNextRow();
+        if (alert != JointAlert::None)
+          ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg1, alert == JointAlert::Jump
+                                                                ? IM_COL32(150, 20, 20, 200)
+                                                                : IM_COL32(110, 30, 140, 200));
         ImGui::TableNextColumn();
         std::snprintf(buf, sizeof buf, "%d##row%d", row, row);
         if (ImGui::Selectable(buf, selected, ImGuiSelectableFlags_SpanAllColumns)) {
@@ -428,6 +446,15 @@ void Viewer::draw_bone_table(Scene& scene) {
               ImGui::TextUnformatted(exact(metres ? v / 100.0f : v, buf));
             }
           }
+        }
+        if (health) {
+          ImGui::TableNextColumn();
+          if (alert == JointAlert::Jump)
+            ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "JUMP");
+          else if (alert == JointAlert::Frozen)
+            ImGui::TextColored(ImVec4(0.95f, 0.55f, 1, 1), "FROZEN");
+          else
+            ImGui::TextDisabled("ok");
         }
       }
     }

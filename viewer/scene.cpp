@@ -101,6 +101,7 @@ void Avatar::set_skeleton(Skeleton s) {
   neuron = recognize_neuron(skeleton);
   joints = describe_joints(skeleton, neuron);
   pose.resize(skeleton);
+  alerts.assign(skeleton.joints.size(), JointAlert::None);
   values.clear();
   values.reserve(skeleton.values_per_frame);
   evaluate_pose(skeleton, {}, pose);

@@ -35,6 +35,9 @@ bool finger_from_name(std::string_view name);
 std::vector<JointInfo> describe_joints(const Skeleton& skeleton,
                                        const std::optional<NeuronMatch>& m);
 
+// What the sensor health check says of a joint's bone (set by the app; drawn in colour).
+enum class JointAlert : std::uint8_t { None, Frozen, Jump };
+
 // One performer: its skeleton and the current frame. The app owns it and calls set_values()
 // with each new frame; that evaluates the pose without allocating (sizes are fixed per skeleton).
 struct Avatar {
@@ -46,6 +49,10 @@ struct Avatar {
   std::vector<float> values;              // the current frame as received (empty: rest pose)
   glm::vec3 colour{0.82f, 0.82f, 0.80f};  // centre-line colour; sides stay warm/cool
   glm::vec3 offset{0.0f};                 // drawn displaced by this (side-by-side avatars)
+  // Per joint, sized by set_skeleton; `health_checked` when the app runs the check (the bone
+  // table then shows a health column).
+  std::vector<JointAlert> alerts;
+  bool health_checked = false;
   // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
   float scale = 170.0f;                   // largest extent of the rest pose (data units)
   std::vector<float> joint_radius;        // sphere radius of every joint

@@ -285,8 +285,12 @@ void SceneRenderer::build(const Scene& scene) {
     const bool avatar_selected = static_cast<int>(a) == scene.selected_avatar;
     const int selected = avatar_selected ? scene.selected_joint : -1;
     const auto& joints = av.skeleton.joints;
+    auto alert_of = [&](std::size_t j) {
+      return j < av.alerts.size() ? alert_colour(av.alerts[j]) : nullptr;
+    };
     auto owner_colour = [&](int j) {
       if (j == selected) return kSelectedColour;
+      if (const glm::vec3* c = alert_of(static_cast<std::size_t>(j))) return *c;
       return side_colour(av.joints[static_cast<std::size_t>(j)].side, av.colour);
     };
     auto add_bone = [&](int owner, const glm::vec3& from, const glm::vec3& to) {
@@ -304,10 +308,11 @@ void SceneRenderer::build(const Scene& scene) {
       if (parent >= 0 && !av.joints[static_cast<std::size_t>(parent)].hidden)
         add_bone(parent, av.joint_position(static_cast<std::size_t>(parent)), p);
       const float r = av.joint_radius[j];
+      const glm::vec3* alert = alert_of(j);
       const glm::vec3 c =
-          static_cast<int>(j) == selected
-              ? kSelectedColour
-              : glm::mix(side_colour(av.joints[j].side, av.colour), glm::vec3(1.0f), 0.35f);
+          static_cast<int>(j) == selected ? kSelectedColour
+          : alert                         ? *alert
+                  : glm::mix(side_colour(av.joints[j].side, av.colour), glm::vec3(1.0f), 0.35f);
       joints_.push_back({glm::vec4(p - glm::vec3(0, r, 0), r), glm::vec4(p + glm::vec3(0, r, 0), 0),
                          with_alpha(c)});
       joint_owners_.push_back({static_cast<int>(a), static_cast<int>(j)});

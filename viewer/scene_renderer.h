@@ -89,5 +89,13 @@ class SceneRenderer {
 // Colours shared by the renderer and the overlay labels.
 glm::vec3 side_colour(Side side, const glm::vec3& centre);
 inline constexpr glm::vec3 kSelectedColour{1.0f, 0.85f, 0.15f};
+// Sensor health: a bone whose sensor jumped (red) or froze (magenta).
+inline constexpr glm::vec3 kJumpColour{1.0f, 0.08f, 0.08f};
+inline constexpr glm::vec3 kFrozenColour{0.85f, 0.2f, 1.0f};
+inline const glm::vec3* alert_colour(JointAlert alert) {
+  return alert == JointAlert::Jump     ? &kJumpColour
+         : alert == JointAlert::Frozen ? &kFrozenColour
+                                       : nullptr;
+}
 
 }  // namespace mocap::viewer

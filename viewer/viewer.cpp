@@ -66,6 +66,8 @@ std::string_view to_string(ConnectionView::State s) {
       return "connected";
     case ConnectionView::State::Error:
       return "error";
+    case ConnectionView::State::Retrying:
+      return "retrying";
   }
   return "?";
 }

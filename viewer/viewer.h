@@ -66,7 +66,13 @@ class Viewer {
  private:
   void handle_input(Scene& scene);
   void draw_connection_panel(const ConnectionView& connection);
-  void draw_settings_panel(const Scene& scene);
+  void draw_settings_panel(Scene& scene);
+  // viewer/panel_live.cpp: the live parts of the connection panel, the avatar settings.
+  void draw_live_state(const ConnectionView& connection);
+  void draw_network_health(const ConnectionView& connection);
+  void draw_sensor_flags(const ConnectionView& connection);
+  void draw_recording_details(const ConnectionView& connection);
+  void draw_avatar_settings(Scene& scene);
   void draw_bone_table(Scene& scene);
   void draw_status_line(const Scene& scene);
   void draw_help_panel();

@@ -34,10 +34,12 @@ struct ViewerSettings {
   int msaa_samples = 4;  // multisampling of the 3D view (0: off)
   // Screenshots: fixed frame time and no measured timings, so the image is reproducible.
   bool deterministic = false;
+  // Several live avatars: side by side along X (the app offsets them) or all in place.
+  bool avatars_side_by_side = true;
 };
 
 struct ConnectionView {
-  enum class State : std::uint8_t { Disconnected, Connecting, Connected, Error };
+  enum class State : std::uint8_t { Disconnected, Connecting, Connected, Error, Retrying };
   State state = State::Disconnected;
   bool available = false;  // false until the app wires a client: the panel says so
   std::string host = "127.0.0.1";
@@ -52,6 +54,29 @@ struct ConnectionView {
   std::vector<std::string> avatars;
   bool recording = false;
   std::string record_path;
+
+  // Live details, filled by the app from the client's status (app/live_source.cpp).
+  std::string reason;                // the client's words: "connection refused", ...
+  double retry_in_s = -1.0;          // Retrying: seconds to the next attempt
+  double since_last_frame_s = -1.0;  // -1: no frame yet
+  std::uint64_t late_frames = 0, missing_frames = 0;
+  double median_inter_arrival_ms = 0.0;
+  std::vector<float> inter_arrival_ms;  // avatar 0's last frame intervals, oldest first
+  bool record_waiting = false;          // asked, but no frame has told the layout yet
+  double record_elapsed_s = 0.0;
+  std::uint64_t record_frames = 0;
+  std::string record_error;
+  std::string last_take;  // the last finished recording: the panel offers to open it
+  // Sensors the health check flags, so the operator sees at once which one to check.
+  struct SensorFlag {
+    int avatar = 0;
+    int bone = 0;       // stream index
+    std::string label;  // sensor ID ("0x24") or bone name
+    bool jump = false;  // else frozen
+    double for_s = 0.0;
+  };
+  std::vector<SensorFlag> sensor_flags;
+  bool sensor_health = false;  // the check runs (live data with a Neuron layout)
 };
 std::string_view to_string(ConnectionView::State s);
 
@@ -66,6 +91,7 @@ struct UiRequests {
   std::optional<NeuronVariant> variant;
   bool record_start = false, record_stop = false;
   std::string record_path;
+  std::optional<std::string> open_take;  // "Open take": play the file just recorded
   bool toggle_pause = false;
   int step_frames = 0;  // -1 / +1 from the arrow keys
   bool quit = false;

@@ -1,0 +1,366 @@
+// The viewer's live path in-process (app/live_source.*): frames -> Scene with several
+// avatars and sensor health (golden images), and LiveSource against a real StreamServer on
+// loopback: connect / disconnect / reconnect and recording through UiRequests, the demo
+// sender, a stream with one frozen and one jumping sensor.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "app/demo_source.h"
+#include "app/live_source.h"
+#include "image_compare.h"
+#include "stream/bvh_reader.h"
+#include "stream/stream_server.h"
+#include "test_support.h"
+#include "viewer/render_backend.h"
+#include "viewer/viewer.h"
+
+using namespace mocap;
+using mocap::app::LiveOptions;
+using mocap::app::LiveScene;
+using mocap::app::LiveSource;
+
+namespace {
+
+// Frame k of a clip as the decoder would hand it over for `avatar`, received at `t` s.
+Frame frame_of(const Clip& clip, std::size_t k, std::uint32_t avatar, double t) {
+  Frame f;
+  f.avatar_index = avatar;
+  std::snprintf(f.avatar_name.data(), f.avatar_name.size(), "Demo%02u", avatar);
+  f.format = WireFormat::Text;
+  const auto values = clip.frame(k);
+  f.value_count = static_cast<std::uint32_t>(values.size());
+  std::copy(values.begin(), values.end(), f.values.begin());
+  f.receive_time_ns = static_cast<std::int64_t>(t * 1e9);
+  return f;
+}
+
+// Pumps the live source (as the render loop does) until `done` or `seconds` pass.
+bool pump_until(LiveSource& live, viewer::Scene& scene, const viewer::ViewerSettings& settings,
+                viewer::ConnectionView& view, const std::function<bool()>& done,
+                double seconds = 10.0) {
+  const auto end = std::chrono::steady_clock::now() +
+                   std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                       std::chrono::duration<double>(seconds));
+  while (std::chrono::steady_clock::now() < end) {
+    live.update(scene, settings, view);
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(4));
+  }
+  live.update(scene, settings, view);
+  return done();
+}
+
+void render_golden(const std::string& name, viewer::Scene& scene, viewer::ViewerSettings settings,
+                   int w, int h, const viewer::ConnectionView& connection = {}) {
+  std::string error;
+  auto backend = viewer::make_offscreen_backend(w, h, error);
+  REQUIRE_MESSAGE(backend, error);
+  settings.deterministic = true;
+  viewer::Viewer view(*backend, settings);
+  REQUIRE_MESSAGE(view.init(error), error);
+  for (int i = 0; i < 3; ++i) view.frame(scene, connection, 1.0f / 60.0f);
+  std::vector<unsigned char> rgba;
+  glm::ivec2 size;
+  view.read_pixels(rgba, size);
+  const auto png = mocap::test::output_dir() / (name + ".png");
+  REQUIRE_MESSAGE(viewer::write_png(png, rgba, size, error), error);
+  mocap::test::check_golden(name, png);
+}
+
+// Rotation value indices of a bone in the demo layout (displacement: 6 values a bone,
+// X/Y/Z position then Y X Z rotation).
+constexpr std::size_t rotation_value(std::size_t bone, std::size_t k) {
+  return bone * 6 + 3 + k;
+}
+
+}  // namespace
+
+TEST_CASE("two live avatars side by side, each in its own colour (golden)") {
+  const Clip clip = app::demo_clip();
+  REQUIRE(clip.skeleton.values_per_frame == 354);
+  viewer::Scene scene;
+  LiveScene live;
+  // Avatar 1 half a loop later, as the demo sender offsets it.
+  const std::size_t shift = clip.frame_count / 2;
+  for (std::size_t k = 0; k < 3; ++k) {
+    REQUIRE(live.apply(frame_of(clip, 100 + k, 0, k / 60.0), scene, NeuronVariant::AxisNeuron,
+                       EulerOrder::YXZ));
+    REQUIRE(live.apply(frame_of(clip, 100 + shift + k, 1, k / 60.0), scene,
+                       NeuronVariant::AxisNeuron, EulerOrder::YXZ));
+  }
+  LiveScene::arrange(scene, true);
+  REQUIRE(scene.avatars.size() == 2);
+  CHECK(scene.avatars[0].name == "Demo00");
+  CHECK(scene.avatars[1].name == "Demo01");
+  CHECK(scene.avatars[0].colour != scene.avatars[1].colour);
+  const float apart = scene.avatars[1].offset.x - scene.avatars[0].offset.x;
+  CHECK(apart == doctest::Approx(1.2f * scene.avatars[0].scale));
+  CHECK(scene.avatars[0].offset.x == doctest::Approx(-scene.avatars[1].offset.x));
+  // The frames are one BVH motion line each of the 354-value header.
+  CHECK(scene.avatars[0].values.size() == 354);
+  CHECK(scene.avatars[1].values[rotation_value(16, 0)] ==
+        clip.frame(100 + shift + 2)[rotation_value(16, 0)]);
+  viewer::ViewerSettings settings;
+  render_golden("live_two_avatars", scene, settings, 960, 540);
+
+  // In place: both at the origin.
+  LiveScene::arrange(scene, false);
+  CHECK(scene.avatars[1].offset == glm::vec3(0.0f));
+}
+
+TEST_CASE("a jumping sensor is red in the 3D view and its row in the bone table (golden)") {
+  const Clip clip = app::demo_clip();
+  viewer::Scene scene;
+  LiveScene live;
+  const std::size_t jumping = 15;  // RightForeArm, sensor 0x0A
+  for (std::size_t k = 0; k < 20; ++k) {
+    for (std::uint32_t a = 0; a < 2; ++a) {
+      Frame f = frame_of(clip, 60 + k, a, k / 60.0);
+      if (a == 1 && k == 19) f.values[rotation_value(jumping, 1)] += 90.0f;  // 5400 deg/s
+      REQUIRE(live.apply(f, scene, NeuronVariant::AxisNeuron, EulerOrder::YXZ));
+    }
+  }
+  LiveScene::arrange(scene, true);
+  const SensorHealth* h1 = live.health(1);
+  REQUIRE(h1);
+  REQUIRE(h1->flagged().size() == 1);
+  CHECK(h1->flagged()[0] == jumping);
+  CHECK(live.health(0)->flagged().empty());
+  const viewer::Avatar& av = scene.avatars[1];
+  for (std::size_t j = 0; j < av.alerts.size(); ++j)
+    CHECK(av.alerts[j] == (j == jumping ? viewer::JointAlert::Jump : viewer::JointAlert::None));
+  viewer::ConnectionView view;
+  live.fill_flags(view, 20 / 60.0);
+  REQUIRE(view.sensor_flags.size() == 1);
+  CHECK(view.sensor_flags[0].avatar == 1);
+  CHECK(view.sensor_flags[0].label == "0x0A");
+  CHECK(view.sensor_flags[0].jump);
+
+  scene.selected_avatar = 1;  // the panels show the selected avatar
+  viewer::ViewerSettings settings;
+  settings.panels.bones = settings.panels.settings = true;
+  render_golden("live_jump_bone_table", scene, settings, 1280, 720);
+}
+
+TEST_CASE("connect, disconnect and reconnect through the panel's requests") {
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 120.0;
+  StreamServer server(app::demo_clip(), so);
+  server.start();
+
+  LiveOptions lo;  // not connected at start, as a window opens
+  LiveSource live(lo);
+  viewer::Scene scene;
+  scene.avatars.emplace_back();
+  scene.avatars[0].set_skeleton(neuron_skeleton({}));
+  scene.source = "T-pose";
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  CHECK_FALSE(live.drives_scene());
+  live.update(scene, settings, view);
+  CHECK(view.available);
+  CHECK(view.state == viewer::ConnectionView::State::Disconnected);
+
+  viewer::UiRequests req;
+  req.host = "127.0.0.1";
+  req.port = server.port();
+  req.connect = true;
+  live.handle(req, settings);
+  REQUIRE(pump_until(live, scene, settings, view, [&] {
+    return view.state == viewer::ConnectionView::State::Connected && view.frames_total > 20;
+  }));
+  CHECK(scene.source == "live 127.0.0.1:" + std::to_string(server.port()));
+  REQUIRE(scene.avatars.size() == 1);
+  CHECK(scene.avatars[0].values.size() == 354);
+  CHECK(view.layout == "354 values: displacement, no reference");
+  CHECK(view.format == "text");
+  CHECK(view.sensor_health);
+  CHECK(view.since_last_frame_s >= 0.0);
+  CHECK(view.since_last_frame_s < 1.0);
+  // A few seconds of arrivals: the plot has data near the 8.3 ms period.
+  REQUIRE(
+      pump_until(live, scene, settings, view, [&] { return view.inter_arrival_ms.size() > 30; }));
+  CHECK(view.median_inter_arrival_ms > 4.0);
+  CHECK(view.median_inter_arrival_ms < 20.0);
+
+  req.clear();
+  req.disconnect = true;
+  live.handle(req, settings);
+  REQUIRE(pump_until(live, scene, settings, view,
+                     [&] { return view.state == viewer::ConnectionView::State::Disconnected; }));
+  const std::vector<float> pose = scene.avatars[0].values;  // the last pose stays shown
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  live.update(scene, settings, view);
+  CHECK(scene.avatars[0].values == pose);
+  CHECK(view.since_last_frame_s > 0.15);
+
+  req.clear();
+  req.connect = true;
+  live.handle(req, settings);
+  const std::uint64_t before = view.frames_total;
+  REQUIRE(pump_until(live, scene, settings, view, [&] {
+    return view.state == viewer::ConnectionView::State::Connected &&
+           scene.avatars[0].values != pose;
+  }));
+  CHECK(live.client().status().connects == 2);
+  CHECK(view.frames_total >= before);
+  CHECK(server.clients_accepted() == 2);
+}
+
+TEST_CASE("a sender that is not there: retrying, with the reason and a countdown") {
+  // A port nobody listens on: bind one, then close it.
+  std::uint16_t port = 0;
+  {
+    ServerOptions so;
+    so.port = 0;
+    StreamServer probe(app::demo_clip(), so);
+    probe.start();
+    port = probe.port();
+  }
+  LiveOptions lo;
+  lo.config.port = port;
+  lo.connect_on_start = true;
+  LiveSource live(lo);
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  REQUIRE(pump_until(live, scene, settings, view, [&] {
+    return view.state == viewer::ConnectionView::State::Retrying && view.retry_in_s >= 0.0;
+  }));
+  CHECK_FALSE(view.reason.empty());
+  CHECK(view.since_last_frame_s < 0.0);
+  CHECK(scene.avatars.empty());  // nothing replaced the scene without a frame
+}
+
+TEST_CASE("recording from the panel: start, elapsed and frames, stop, the take to open") {
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 120.0;
+  StreamServer server(app::demo_clip(), so);
+  server.start();
+  LiveOptions lo;
+  lo.config.port = server.port();
+  lo.connect_on_start = true;
+  LiveSource live(lo);
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  REQUIRE(pump_until(live, scene, settings, view, [&] { return view.frames_total > 5; }));
+
+  const auto path = mocap::test::output_dir() / "live_panel_take.bvh";
+  std::filesystem::remove(path);
+  viewer::UiRequests req;
+  req.record_start = true;
+  req.record_path = path.string();
+  live.handle(req, settings);
+  REQUIRE(pump_until(live, scene, settings, view,
+                     [&] { return view.recording && view.record_frames >= 60; }));
+  CHECK(view.record_elapsed_s > 0.2);
+  CHECK(view.last_take.empty());
+  req.clear();
+  req.record_stop = true;
+  live.handle(req, settings);
+  REQUIRE(pump_until(live, scene, settings, view, [&] { return !view.last_take.empty(); }));
+  CHECK_FALSE(view.recording);
+  CHECK(view.last_take == path.string());
+  const Clip take = read_bvh_file(path);
+  CHECK(take.skeleton.values_per_frame == 354);
+  CHECK(take.frame_count == view.record_frames);
+  CHECK(take.frame_count >= 60);
+}
+
+TEST_CASE("--demo in-process: two avatars over real TCP, side by side, moving") {
+  LiveOptions lo;
+  lo.demo_avatars = 2;
+  LiveSource live(lo);
+  REQUIRE(live.demo());
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  REQUIRE(live.wait_for_frames(scene, settings, view, 0.1, 5.0));
+  CHECK(scene.source == "demo");
+  REQUIRE(scene.avatars.size() == 2);
+  CHECK(scene.avatars[0].offset.x < 0.0f);
+  CHECK(scene.avatars[1].offset.x > 0.0f);
+  const std::vector<float> first = scene.avatars[0].values;
+  REQUIRE(pump_until(live, scene, settings, view, [&] { return view.frames_total > 90; }));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  live.update(scene, settings, view);
+  CHECK(scene.avatars[0].values != first);
+  CHECK(scene.avatars[0].values != scene.avatars[1].values);  // offset in time
+  CHECK(view.avatars.size() == 2);
+
+  // A rotation order change rebuilds the header the stream stands for.
+  settings.order = EulerOrder::ZXY;
+  REQUIRE(pump_until(live, scene, settings, view, [&] {
+    return scene.avatars[0].skeleton.rotation_order(0) == EulerOrder::ZXY;
+  }));
+}
+
+TEST_CASE("sensor health over loopback: exactly the frozen and the jumping sensor flagged") {
+  const std::size_t frozen = 15;  // RightForeArm, sensor 0x0A
+  const std::size_t jumping = 5;  // LeftLeg, sensor 0x06
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 60.0;
+  std::array<float, 3> held{};
+  bool have_held = false;
+  so.before_encode = [&](std::uint32_t, std::uint64_t k, std::span<float> v) {
+    if (!have_held) {
+      for (std::size_t c = 0; c < 3; ++c) held[c] = v[rotation_value(frozen, c)];
+      have_held = true;
+    }
+    for (std::size_t c = 0; c < 3; ++c) v[rotation_value(frozen, c)] = held[c];
+    if (k % 20 == 10) v[rotation_value(jumping, 1)] += 100.0f;  // 6000 deg/s, 3 times a second
+  };
+  StreamServer server(app::demo_clip(), so);
+  server.start();
+  LiveOptions lo;
+  lo.config.port = server.port();
+  lo.connect_on_start = true;
+  lo.health.freeze_seconds = 0.5;
+  LiveSource live(lo);
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  auto flagged_as_wanted = [&] {
+    if (view.sensor_flags.size() != 2) return false;
+    const auto& f = view.sensor_flags;
+    return f[0].bone == static_cast<int>(jumping) && f[0].jump &&
+           f[1].bone == static_cast<int>(frozen) && !f[1].jump;
+  };
+  REQUIRE(pump_until(live, scene, settings, view,
+                     [&] { return view.frames_total > 90 && flagged_as_wanted(); }));
+  // ...and it stays that way (nothing else gets flagged while the demo moves).
+  for (int i = 0; i < 40; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    live.update(scene, settings, view);
+    INFO("flags: " << view.sensor_flags.size());
+    REQUIRE(flagged_as_wanted());
+  }
+  CHECK(view.sensor_flags[0].label == "0x06");
+  CHECK(view.sensor_flags[1].label == "0x0A");
+  CHECK(view.sensor_flags[1].for_s >= 0.5);
+  REQUIRE(scene.avatars.size() == 1);
+  const viewer::Avatar& av = scene.avatars[0];
+  REQUIRE(av.health_checked);
+  for (std::size_t j = 0; j < av.alerts.size(); ++j) {
+    const viewer::JointAlert want = j == jumping  ? viewer::JointAlert::Jump
+                                    : j == frozen ? viewer::JointAlert::Frozen
+                                                  : viewer::JointAlert::None;
+    CHECK_MESSAGE(av.alerts[j] == want, "joint " << j);
+  }
+}
