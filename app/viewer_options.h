@@ -22,8 +22,8 @@ struct ViewerOptions {
   double duration = 0.0;      // --duration S (headless live runs)
   int demo_avatars = 1;       // --demo-avatars N: the demo sender streams N avatars
   std::string avatars = "side-by-side";  // --avatars side-by-side|in-place (several avatars)
-  double health_frozen_s = 1.0;     // --health-frozen-s S: no change this long = frozen sensor
-  double health_jump_dps = 1500.0;  // --health-jump-dps D: faster than this = jump
+  double health_frozen_s = 1.0;          // --health-frozen-s S: no change this long = frozen sensor
+  double health_jump_dps = 1500.0;       // --health-jump-dps D: faster than this = jump
 
   // Rendering and view.
   bool headless = false;      // --headless: OSMesa, no window

@@ -261,9 +261,8 @@ int run_viewer(const ViewerOptions& o) {
                                  timeout)) {
         const ClientStatus& s = live->client().status();
         std::fprintf(stderr, "mocap-viewer: no live frames from %s within %.0f s (%s%s%s)\n",
-                     live->source_text().c_str(), timeout,
-                     std::string(to_string(s.state)).c_str(), s.reason[0] ? ": " : "",
-                     s.reason.data());
+                     live->source_text().c_str(), timeout, std::string(to_string(s.state)).c_str(),
+                     s.reason[0] ? ": " : "", s.reason.data());
         return 1;
       }
     }
@@ -340,7 +339,8 @@ int run_viewer(const ViewerOptions& o) {
     if ((req.order || req.variant) && !playback.have_clip && !(live && live->drives_scene())) {
       // The T-pose stands for the live layout: rebuild it with the new names / order.
       const auto& s = view.settings();
-      scene.avatars[0].set_skeleton(neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
+      scene.avatars[0].set_skeleton(
+          neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
       scene.source = "T-pose (" + std::string(to_string(s.variant)) + ", no data)";
       scene.selected_joint = -1;
     }

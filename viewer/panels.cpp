@@ -112,8 +112,8 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
     requests_.disconnect = true;
   }
   const ImVec4 state_colour =
-      c.state == ConnectionView::State::Connected ? ImVec4(0.4f, 0.9f, 0.4f, 1)
-      : c.state == ConnectionView::State::Error   ? ImVec4(1, 0.4f, 0.35f, 1)
+      c.state == ConnectionView::State::Connected  ? ImVec4(0.4f, 0.9f, 0.4f, 1)
+      : c.state == ConnectionView::State::Error    ? ImVec4(1, 0.4f, 0.35f, 1)
       : c.state == ConnectionView::State::Retrying ? ImVec4(1, 0.7f, 0.3f, 1)
                                                    : ImVec4(0.8f, 0.8f, 0.8f, 1);
   ImGui::TextColored(state_colour, "%.*s", static_cast<int>(to_string(c.state).size()),
