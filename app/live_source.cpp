@@ -310,6 +310,7 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   v.median_inter_arrival_ms = s.median_inter_arrival_ms;
   const std::size_t arrivals = std::min<std::size_t>(s.arrival_count, kArrivalHistory);
   const std::size_t shown = std::min(arrivals, kPlotArrivals);
+  v.inter_arrival_ms.reserve(kPlotArrivals);  // once: the plot then never reallocates
   v.inter_arrival_ms.assign(
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals - shown),
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals));

@@ -116,8 +116,11 @@ Sample sample_at(float u, const Rhythm& r) {
     // Hip flexion is -X (the foot goes forward), the knee bends with +X, and the ankle
     // keeps the foot nearly flat (toes 8 degrees down at the top of the step).
     s.rotation[up] = aa(kZ, lean - roll) * aa(kY, -yaw) * aa(kX, -2.0f - 32.0f * lift);
-    s.rotation[up + 1] = aa(kX, 4.0f + 58.0f * lift);
-    s.rotation[up + 2] = aa(kX, -2.0f - 18.0f * lift);
+    // Soft knees: a little flex with the breath, so a standing leg's sensors are never dead
+    // still (the viewer's sensor health check flags a constant sensor as frozen).
+    const float soft = 0.4f * std::sin(kTwoPi * r.breath * u + 1.3f * static_cast<float>(leg));
+    s.rotation[up + 1] = aa(kX, 4.0f + 58.0f * lift + soft);
+    s.rotation[up + 2] = aa(kX, -2.0f - 18.0f * lift - 0.5f * soft);
   }
 
   // Breathing and a counter-turn of the chest against the pelvis.
@@ -153,9 +156,11 @@ Sample sample_at(float u, const Rhythm& r) {
   // The wave: the right upper arm rolls so the elbow bends upward, rises to the side, and
   // the forearm sways in the frontal plane with the palm facing forward.
   const float w = smoothstep(0.15f, 0.33f, u) * (1.0f - smoothstep(0.67f, 0.85f, u));
-  const glm::quat wave_arm = aa(kY, 25.0f) * aa(kZ, -15.0f) * aa(kX, -80.0f);
-  const glm::quat wave_fore = aa(kY, 95.0f + 20.0f * std::sin(kTwoPi * r.wave * u));
-  const glm::quat wave_wrist = aa(curl_axis(16), -10.0f);
+  const float wave_phase = kTwoPi * r.wave * u;
+  const glm::quat wave_arm =
+      aa(kY, 25.0f) * aa(kZ, -15.0f + 3.0f * std::sin(wave_phase)) * aa(kX, -80.0f);
+  const glm::quat wave_fore = aa(kY, 95.0f + 20.0f * std::sin(wave_phase));
+  const glm::quat wave_wrist = aa(curl_axis(16), -10.0f + 6.0f * std::sin(wave_phase + 1.0f));
   s.rotation[14] = glm::slerp(arm_right, wave_arm, w);
   s.rotation[15] = glm::slerp(fore_right, wave_fore, w);
   s.rotation[16] = glm::slerp(wrist_right, wave_wrist, w);

@@ -298,10 +298,11 @@ void Viewer::draw_bone_table(Scene& scene) {
       any_position |= !is_rotation(c);
   }
   const bool metres = settings_.units == Units::Metres;
-  // Live data: a health column (sensor health check) at the end.
+  // Live data: a health column (the sensor health check) beside the sensor ID.
   const bool health = av.health_checked && av.alerts.size() == av.skeleton.joints.size();
-  const int health_column = any_position ? 11 : 8;
-  const int columns = health_column + (health ? 1 : 0);
+  const int health_column = 5;
+  const int first_value = health ? 6 : 5;  // the first rotation column
+  const int columns = first_value + (any_position ? 6 : 3);
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                                 ImGuiTableFlags_ScrollX | ImGuiTableFlags_Resizable |
@@ -313,13 +314,13 @@ void Viewer::draw_bone_table(Scene& scene) {
     ImGui::TableSetupColumn("name");
     ImGui::TableSetupColumn("short");
     ImGui::TableSetupColumn("sensor");
+    if (health) ImGui::TableSetupColumn("health");
     for (int k = 0; k < 3; ++k) ImGui::TableSetupColumn(rot_header[k]);
     if (any_position) {
       ImGui::TableSetupColumn(metres ? "Xposition (m)" : "Xposition");
       ImGui::TableSetupColumn(metres ? "Yposition (m)" : "Yposition");
       ImGui::TableSetupColumn(metres ? "Zposition (m)" : "Zposition");
     }
-    if (health) ImGui::TableSetupColumn("health");
     ImGui::TableHeadersRow();
 
     // Rows that pass the filter, then sorted by the clicked column (values re-sort every
@@ -347,9 +348,10 @@ void Viewer::draw_bone_table(Scene& scene) {
         if (col == 4) return ji.sensor_id ? static_cast<float>(ji.sensor_id) : 1e9f;
         if (health && col == health_column)
           return static_cast<float>(av.alerts[static_cast<std::size_t>(j)]);
-        if (col >= 5) {
+        if (col >= first_value) {
           const ChannelSlots slots = slots_of(av.skeleton.joints[static_cast<std::size_t>(j)]);
-          const int slot = col < 8 ? slots.rotation[col - 5] : slots.position[col - 8];
+          const int v = col - first_value;
+          const int slot = v < 3 ? slots.rotation[v] : slots.position[v - 3];
           if (slot < 0 || av.values.empty()) return -1e9f;
           return av.values[static_cast<std::size_t>(slot)];
         }
@@ -421,6 +423,15 @@ void Viewer::draw_bone_table(Scene& scene) {
           ImGui::TextUnformatted(ji.sensor_label.c_str());
         else
           ImGui::TextDisabled("-");
+        if (health) {
+          ImGui::TableNextColumn();
+          if (alert == JointAlert::Jump)
+            ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "JUMP");
+          else if (alert == JointAlert::Frozen)
+            ImGui::TextColored(ImVec4(0.95f, 0.55f, 1, 1), "FROZEN");
+          else
+            ImGui::TextDisabled("ok");
+        }
         for (int k = 0; k < 3; ++k) {
           ImGui::TableNextColumn();
           const int slot = slots.rotation[k];
@@ -446,15 +457,6 @@ void Viewer::draw_bone_table(Scene& scene) {
               ImGui::TextUnformatted(exact(metres ? v / 100.0f : v, buf));
             }
           }
-        }
-        if (health) {
-          ImGui::TableNextColumn();
-          if (alert == JointAlert::Jump)
-            ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "JUMP");
-          else if (alert == JointAlert::Frozen)
-            ImGui::TextColored(ImVec4(0.95f, 0.55f, 1, 1), "FROZEN");
-          else
-            ImGui::TextDisabled("ok");
         }
       }
     }

@@ -8,6 +8,8 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <filesystem>
 #include <functional>
 #include <span>
@@ -27,6 +29,24 @@ using namespace mocap;
 using mocap::app::LiveOptions;
 using mocap::app::LiveScene;
 using mocap::app::LiveSource;
+
+// Counts operator new on threads that ask for it (the test's render loop), to check that
+// the live path allocates nothing per frame in steady state.
+namespace {
+thread_local bool t_count_allocations = false;
+thread_local std::size_t t_allocations = 0;
+}  // namespace
+void* operator new(std::size_t n) {
+  if (t_count_allocations) ++t_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace {
 
@@ -348,7 +368,10 @@ TEST_CASE("sensor health over loopback: exactly the frozen and the jumping senso
   for (int i = 0; i < 40; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
     live.update(scene, settings, view);
-    INFO("flags: " << view.sensor_flags.size());
+    std::string flags;
+    for (const auto& f : view.sensor_flags)
+      flags += f.label + (f.jump ? " jump " : " frozen ") + std::to_string(f.for_s) + "; ";
+    INFO("flags: " << flags);
     REQUIRE(flagged_as_wanted());
   }
   CHECK(view.sensor_flags[0].label == "0x06");
@@ -363,4 +386,31 @@ TEST_CASE("sensor health over loopback: exactly the frozen and the jumping senso
                                                   : viewer::JointAlert::None;
     CHECK_MESSAGE(av.alerts[j] == want, "joint " << j);
   }
+}
+
+TEST_CASE("steady state: taking live frames into the scene and the panel allocates nothing") {
+  LiveOptions lo;
+  lo.demo_avatars = 2;
+  LiveSource live(lo);
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  REQUIRE(live.wait_for_frames(scene, settings, view, 1.0, 6.0));
+  int applied = 0;
+  std::uint64_t snapshots = 0, last_snapshot = live.client().status().snapshot;
+  t_allocations = 0;
+  t_count_allocations = true;
+  for (int i = 0; i < 150; ++i) {
+    applied += live.update(scene, settings, view);
+    const std::uint64_t s = live.client().status().snapshot;
+    snapshots += s != last_snapshot;
+    last_snapshot = s;
+    std::this_thread::sleep_for(std::chrono::milliseconds(4));
+  }
+  t_count_allocations = false;
+  MESSAGE("frames applied " << applied << ", status snapshots " << snapshots << ", allocations "
+                            << t_allocations);
+  CHECK(applied > 40);
+  CHECK(snapshots > 3);
+  CHECK(t_allocations == 0);
 }
