@@ -66,6 +66,12 @@ glm::mat3 axis_rotation(Axis axis, float degrees) {
   return m;
 }
 
+glm::quat axis_quaternion(Axis axis, float degrees) {
+  glm::vec3 v(0.0f);
+  v[static_cast<int>(axis)] = 1.0f;
+  return glm::angleAxis(glm::radians(degrees), v);
+}
+
 glm::mat3 euler_to_matrix(EulerOrder order, float a0, float a1, float a2) {
   Axis ax[3];
   axes_of(order, ax);

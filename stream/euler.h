@@ -26,6 +26,8 @@ std::optional<EulerOrder> order_of(Axis a, Axis b, Axis c);
 
 // Rotation of `degrees` about one axis (right-handed).
 glm::mat3 axis_rotation(Axis axis, float degrees);
+// The same rotation as a quaternion.
+glm::quat axis_quaternion(Axis axis, float degrees);
 // R = R(a0) * R(a1) * R(a2) for angles given in channel order.
 glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);
 

@@ -6,16 +6,6 @@
 #include <glm/gtc/constants.hpp>
 
 namespace mocap {
-namespace {
-
-glm::quat axis_quat(Axis axis, float degrees) {
-  glm::vec3 v(0.0f);
-  v[static_cast<int>(axis)] = 1.0f;
-  return glm::angleAxis(glm::radians(degrees), v);
-}
-
-}  // namespace
-
 std::string_view to_string(InterpolationMode mode) {
   return mode == InterpolationMode::Nearest ? "nearest" : "linear";
 }
@@ -30,7 +20,7 @@ glm::quat joint_rotation(const Joint& joint, std::span<const float> values) {
   glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
   for (std::size_t k = 0; k < joint.channels.size(); ++k) {
     const Channel c = joint.channels[k];
-    if (is_rotation(c)) q = q * axis_quat(axis_of(c), values[joint.first_value + k]);
+    if (is_rotation(c)) q = q * axis_quaternion(axis_of(c), values[joint.first_value + k]);
   }
   return q;
 }

@@ -6,14 +6,6 @@
 #include <cstdio>
 
 namespace mocap {
-namespace {
-glm::quat axis_angle(Axis axis, float degrees) {
-  glm::vec3 v(0.0f);
-  v[static_cast<int>(axis)] = 1.0f;
-  return glm::angleAxis(glm::radians(degrees), v);
-}
-}  // namespace
-
 std::string_view to_string(BoneHealth health) {
   switch (health) {
     case BoneHealth::Ok:
@@ -83,7 +75,7 @@ bool SensorHealth::feed(std::span<const float> values, double now) {
     Bone& bone = bones_[b];
     const float* a = values.data() + rotation_value_[b];
     const glm::quat q =
-        axis_angle(axes[0], a[0]) * axis_angle(axes[1], a[1]) * axis_angle(axes[2], a[2]);
+        axis_quaternion(axes[0], a[0]) * axis_quaternion(axes[1], a[1]) * axis_quaternion(axes[2], a[2]);
     if (!have_previous_) {
       bone.reference = {a[0], a[1], a[2]};
       bone.last_change = now;
