@@ -22,8 +22,9 @@ struct EncodeOptions {
   std::string_view text_terminator = " ||\r\n";
 };
 
-// Appends one encoded frame of `values` to `out`. Text: "<index> <name> v1 ... vN ||\r\n"
-// with values printed shortest-round-trip; binary: the 64-byte header then float32 LE.
+// Appends one encoded frame of `values` to `out`. Text: "<index> <name> v1 ... vN" then
+// text_terminator, values printed shortest-round-trip (they read back as the same floats);
+// binary: the 64-byte header then float32 LE. A decoder takes at most Frame::kMaxValues.
 void encode_frame(std::span<const float> values, const EncodeOptions& options,
                   std::vector<std::uint8_t>& out);
 
