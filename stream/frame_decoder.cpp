@@ -247,6 +247,13 @@ void FrameDecoder::decode_text(const std::uint8_t* line, std::size_t size, std::
       const std::size_t at = i + r.error_column;
       std::size_t end = at;
       while (end < size && !is_separator(line[end])) ++end;
+      // This frame's own name among its values: the sender cut the frame short and began
+      // the next one ("... 1.5 2<cut>0 Avatar00 ...").
+      const std::size_t name_length = i - name_begin;
+      if (end - at == name_length && std::memcmp(line + at, line + name_begin, name_length) == 0) {
+        fail(DecodeError::Truncated, offset, sink);
+        return;
+      }
       fail_text(is_textual(line + at, end - at), DecodeError::NotANumber, offset + at, sink);
       return;
     }

@@ -152,7 +152,7 @@ TEST_CASE("a truncated text frame followed by a good one") {
     REQUIRE(sink.frames.size() == 1);
     check_values(sink.frames[0], v);
     CHECK(total(sink) == 1);
-    CHECK((sink.count(DecodeError::NotANumber) + sink.count(DecodeError::WrongCount)) == 1);
+    CHECK(sink.count(DecodeError::Truncated) == 1);  // its own name among its values
   }
   SUBCASE("the connection ends inside a frame") {
     std::vector<std::uint8_t> bytes;
