@@ -252,6 +252,12 @@ int run_viewer(const ViewerOptions& o) {
     return 2;
   }
   if (live && live->drives_scene()) playback.have_clip = false;
+  if (live && !o.record.empty()) {  // --record OUT.bvh in a window: record from the start
+    viewer::UiRequests record;
+    record.record_start = true;
+    record.record_path = o.record;
+    live->handle(record, view.settings());
+  }
 
   if (!o.screenshot.empty()) {
     if (live) {

@@ -344,7 +344,10 @@ TEST_CASE("sensor health over loopback: exactly the frozen and the jumping senso
       have_held = true;
     }
     for (std::size_t c = 0; c < 3; ++c) v[rotation_value(frozen, c)] = held[c];
-    if (k % 20 == 10) v[rotation_value(jumping, 1)] += 100.0f;  // 6000 deg/s, 3 times a second
+    // A sensor losing its reference: its angle steps by 120 degrees and back every 10 frames
+    // (7200 deg/s in one frame). A step, not a one-frame spike: the render thread takes
+    // only the newest frame, and a step shows in whichever frame it takes next.
+    if ((k / 10) % 2 == 1) v[rotation_value(jumping, 1)] += 120.0f;
   };
   StreamServer server(app::demo_clip(), so);
   server.start();
