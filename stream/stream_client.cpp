@@ -516,9 +516,18 @@ struct StreamClient::Impl final : FrameSink {
     publish_status();
   }
 
+  // The sender's frame time: the median inter-arrival (robust to a pause or a reconnect
+  // in the middle of a recording) when known, else the recorder's mean interval.
+  double recording_frame_time() const {
+    if (record->frame_time > 0.0) return record->frame_time;
+    if (record->avatar == 0 && st.median_inter_arrival_ms > 0.5)
+      return snap_frame_time(st.median_inter_arrival_ms * 1e-3);
+    return 0.0;
+  }
+
   void stop_recording() {
     if (record) {
-      recorder.stop(record->frame_time);
+      recorder.stop(recording_frame_time());
       record.reset();
     }
     publish_status();
@@ -544,7 +553,7 @@ StreamClient::~StreamClient() {
   impl_->io.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
   // The thread is gone: finishing the recording here is safe (join orders it).
-  if (impl_->record) impl_->recorder.stop(impl_->record->frame_time);
+  if (impl_->record) impl_->recorder.stop(impl_->recording_frame_time());
 }
 
 void StreamClient::connect(const ClientConfig& config) {

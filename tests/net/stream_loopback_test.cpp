@@ -199,6 +199,19 @@ TEST_CASE("connect() switches to another sender at run time; disconnect() goes i
       client, [&](const ClientStatus& s) { return s.total_frames == frames; }, 1.0));
   client.reconnect();
   REQUIRE(wait_status(client, [&](const ClientStatus& s) { return s.total_frames > frames + 10; }));
+  // And over to UDP (a local port picked by the system), then back to TCP.
+  ClientConfig u;
+  u.transport = Transport::Udp;
+  u.port = 0;
+  client.connect(u);
+  REQUIRE(wait_status(client, [](const ClientStatus& s) {
+    return s.transport == Transport::Udp && s.state == ConnectionState::Connected && s.port != 0;
+  }));
+  CHECK(std::string(client.status().reason.data()).find("listening on") != std::string::npos);
+  client.connect(c);
+  REQUIRE(wait_status(client, [](const ClientStatus& s) {
+    return s.transport == Transport::Tcp && s.state == ConnectionState::Connected;
+  }));
 }
 
 TEST_CASE("UDP: a few hundred datagrams over loopback, every one decoded") {
