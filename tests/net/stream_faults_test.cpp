@@ -27,7 +27,11 @@ TEST_CASE("sender not running at start: the client retries, then connects when i
     return s.state == ConnectionState::Retrying && s.retry_in_s > 0.0;
   }));
   CHECK(std::string(client.status().reason.data()).find("retrying in") != std::string::npos);
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // several attempts
+  // The delay doubles from 0.05 s up to the 0.2 s cap (0.05 + 0.1 + 0.2 s of attempts).
+  REQUIRE(wait_status(
+      client, [](const ClientStatus& s) { return s.retry_in_s > 0.19; }, 5.0));
+  CHECK(client.status().retry_in_s < 0.21);
+  CHECK(client.status().retry_at_ns > 0);
   CHECK(client.status().connects == 0);
 
   const Clip clip = make_synthetic_clip(180, 100, 1.0 / 120.0);
