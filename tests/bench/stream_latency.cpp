@@ -1,7 +1,7 @@
 // Latency over loopback at 120 Hz: from the emulator handing a frame's bytes to the socket
 // to that frame being readable from the client's triple buffer (a consumer spinning on
 // take_frame). Same-run baseline: a bare blocking TCP read of frames of the same size.
-//   bench_stream_latency [--frames N] [--rate HZ] [--format text|binary]
+//   bench_stream_latency [--frames N] [--rate HZ] [--format text|binary] [--spin hard|yield]
 #include <algorithm>
 #include <asio.hpp>
 #include <atomic>
@@ -79,6 +79,7 @@ int main(int argc, char** argv) {
   std::size_t frames = 10000;
   double rate = 120.0;
   std::string format = "binary";
+  bool spin = false;  // --spin hard: never yield (best on an idle machine)
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--frames")
@@ -87,11 +88,13 @@ int main(int argc, char** argv) {
       rate = std::stod(argv[i + 1]);
     else if (a == "--format")
       format = argv[i + 1];
+    else if (a == "--spin")
+      spin = std::string(argv[i + 1]) == "hard";
   }
   const WireFormat wf = format == "text" ? WireFormat::Text : WireFormat::BinaryCurrent;
   const std::size_t values = 354;
-  std::printf("stream latency: %zu frames at %.0f Hz, %s, %zu values, loopback TCP\n", frames, rate,
-              format.c_str(), values);
+  std::printf("stream latency: %zu frames at %.0f Hz, %s, %zu values, loopback TCP, consumer %s\n",
+              frames, rate, format.c_str(), values, spin ? "spinning" : "spinning with yield");
 
   // Frame k carries k in value 0 (exact in a float up to 2^24); the server records when it
   // began encoding frame k and when the write of its bytes returned.
@@ -127,7 +130,7 @@ int main(int argc, char** argv) {
           std::chrono::duration<double>(static_cast<double>(frames) / rate + 10.0));
   while (got < frames && std::chrono::steady_clock::now() < deadline) {
     if (!client.take_frame(0)) {  // spin (yielding: 2 cores are shared with the sender)
-      std::this_thread::yield();
+      if (!spin) std::this_thread::yield();
       continue;
     }
     const std::int64_t now = steady_now_ns();
