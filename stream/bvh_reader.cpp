@@ -395,8 +395,15 @@ class Parser {
           const Token site = lex_.next();
           if (!iequals(site.text, "Site"))
             lex_.fail(site, "expected 'Site' after End, found " + quote(site.text));
-          const Token b = lex_.next();
-          if (b.text != "{") lex_.fail(b, "expected '{' after End Site, found " + quote(b.text));
+          // Some exporters name the End Site ("End Site Head_end"): the rest of the line
+          // is ignored, except an opening brace at its end.
+          std::size_t rest_column = 0;
+          std::string_view rest = lex_.rest_of_line(rest_column);
+          while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+          if (rest.empty() || rest.back() != '{') {
+            const Token b = lex_.next();
+            if (b.text != "{") lex_.fail(b, "expected '{' after End Site, found " + quote(b.text));
+          }
           child.joint = top.joint;
           child.end_site = true;
           child.end_site_index = skeleton().end_sites.size();

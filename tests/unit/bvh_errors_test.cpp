@@ -301,6 +301,14 @@ TEST_CASE("syntax variants real writers produce") {
     const std::string none = build({replace(17, "Frames: 0"), erase(19), erase(20)});
     CHECK(read_bvh(none).frame_count == 0);
   }
+  SUBCASE("a named End Site, a brace on its line") {
+    const Clip a = read_bvh(build({replace(10, "\t\tEnd Site Chest_end")}));
+    const Clip b = read_bvh(build({replace(10, "\t\tEnd Site {"), erase(11)}));
+    CHECK(a.skeleton.end_sites.size() == 1);
+    CHECK(b.skeleton.end_sites[0].offset.y == 5.0f);
+    CHECK_THROWS_WITH_AS(read_bvh(build({erase(11)}), "x.bvh"),
+                         "x.bvh:11:4: expected '{' after End Site, found 'OFFSET'", BvhError);
+  }
   SUBCASE("a UTF-8 byte order mark") {
     CHECK(read_bvh("\xEF\xBB\xBF" + build({})).frame_count == 2);
     CHECK_THROWS_WITH_AS(read_bvh("\xEF\xBB\xBFHIERARCHY\nROOT\n", "bom.bvh"),
