@@ -194,6 +194,164 @@ void prefer_huge_pages(std::vector<float>& values) {
 #endif
 }
 
+// A read-only private mapping of a whole file, released page by page as parsing advances.
+class MappedFile {
+ public:
+  MappedFile(const std::filesystem::path& path) : name_(path.string()) {
+    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd_ < 0) fail("cannot open: " + std::string(std::strerror(errno)));
+    struct stat st {};
+    if (::fstat(fd_, &st) != 0) fail("cannot stat: " + std::string(std::strerror(errno)));
+    if (S_ISDIR(st.st_mode)) fail("is a directory");
+    if (S_ISREG(st.st_mode)) {
+      size_ = static_cast<std::size_t>(st.st_size);
+      if (size_ == 0) return;
+      void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
+      if (m != MAP_FAILED) {
+        data_ = static_cast<const char*>(m);
+        ::madvise(m, size_, MADV_SEQUENTIAL);
+        return;
+      }
+    }
+    // Not mappable (a pipe, a special file): read it once into memory.
+    char buffer[1 << 16];
+    while (true) {
+      const ssize_t got = ::read(fd_, buffer, sizeof buffer);
+      if (got < 0 && errno == EINTR) continue;
+      if (got < 0) fail("cannot read: " + std::string(std::strerror(errno)));
+      if (got == 0) break;
+      fallback_.append(buffer, static_cast<std::size_t>(got));
+    }
+    size_ = fallback_.size();
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+    if (fd_ >= 0) ::close(fd_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::string_view text() const {
+    return data_ ? std::string_view(data_, size_) : std::string_view(fallback_);
+  }
+  // Drops the mapped pages before `offset` from memory; they are not read again.
+  void release(std::size_t offset) {
+    if (!data_) return;
+    const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+    const std::size_t end = offset / page * page;
+    if (end > released_) {
+      ::madvise(const_cast<char*>(data_) + released_, end - released_, MADV_DONTNEED);
+      released_ = end;
+    }
+  }
+  const std::string& name() const { return name_; }
+  // The descriptor to pread() the mapped file from, or -1 (text read into memory).
+  int fd() const { return data_ ? fd_ : -1; }
+
+ private:
+  [[noreturn]] void fail(std::string message) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw BvhError(name_, 0, 0, std::move(message));
+  }
+
+  std::string name_;
+  int fd_ = -1;
+  const char* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t released_ = 0;
+  std::string fallback_;
+};
+
+// Hands out the motion section line by line: straight from an in-memory text, or for a
+// mapped file through pread() into a small buffer, which is several times cheaper than
+// faulting the mapped pages in (and keeps them out of memory). A line longer than the
+// buffer is taken from the mapping instead.
+class MotionLines {
+ public:
+  MotionLines(std::string_view text, std::size_t start, MappedFile* file)
+      : text_(text), offset_(start), file_(file) {
+    if (file_ && file_->fd() >= 0) {
+      buffer_.resize(kBuffer);
+      file_->release(start);  // the header's pages
+    }
+  }
+
+  // The next line without its '\n'; false at the end of the text.
+  bool next(std::string_view& line, bool& terminated) {
+    if (offset_ >= text_.size()) return false;
+    if (buffer_.empty()) return from_text(line, terminated);
+    std::size_t rel = offset_ - buffer_start_;
+    if (offset_ < buffer_start_ || rel >= buffer_length_) {
+      refill();
+      rel = 0;
+    }
+    const char* begin = buffer_.data() + rel;
+    const char* nl = static_cast<const char*>(std::memchr(begin, '\n', buffer_length_ - rel));
+    if (!nl && rel > 0 && buffer_start_ + buffer_length_ < text_.size()) {
+      refill();  // the line continues past the buffer: read again from its start
+      begin = buffer_.data();
+      nl = static_cast<const char*>(std::memchr(begin, '\n', buffer_length_));
+    }
+    if (nl) {
+      line = std::string_view(begin, static_cast<std::size_t>(nl - begin));
+      offset_ += line.size() + 1;
+      terminated = true;
+      return true;
+    }
+    if (buffer_start_ + buffer_length_ >= text_.size()) {  // the unterminated last line
+      line = std::string_view(begin, buffer_length_ - (offset_ - buffer_start_));
+      offset_ = text_.size();
+      terminated = false;
+      return true;
+    }
+    return from_text(line, terminated);  // longer than the buffer
+  }
+  // Absolute offset of the next line.
+  std::size_t offset() const { return offset_; }
+  // Parsing has reached offset(): mapped pages before it may go.
+  void release() {
+    if (file_) file_->release(offset_);
+  }
+
+ private:
+  static constexpr std::size_t kBuffer = std::size_t{1} << 20;
+
+  bool from_text(std::string_view& line, bool& terminated) {
+    const char* begin = text_.data() + offset_;
+    const std::size_t left = text_.size() - offset_;
+    const char* nl = static_cast<const char*>(std::memchr(begin, '\n', left));
+    terminated = nl != nullptr;
+    line = std::string_view(begin, nl ? static_cast<std::size_t>(nl - begin) : left);
+    offset_ += line.size() + (terminated ? 1 : 0);
+    return true;
+  }
+  void refill() {
+    buffer_start_ = offset_;
+    buffer_length_ = 0;
+    errno = 0;
+    const std::size_t want = std::min(buffer_.size(), text_.size() - offset_);
+    while (buffer_length_ < want) {
+      const ssize_t got =
+          ::pread(file_->fd(), buffer_.data() + buffer_length_, want - buffer_length_,
+                  static_cast<off_t>(offset_ + buffer_length_));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) break;
+      buffer_length_ += static_cast<std::size_t>(got);
+    }
+    if (buffer_length_ < want)  // an I/O error, or the file shrank while being read
+      throw BvhError(file_->name(), 0, 0,
+                     "cannot read at byte " + std::to_string(offset_ + buffer_length_) + ": " +
+                         (errno ? std::strerror(errno) : "the file became shorter"));
+  }
+
+  std::string_view text_;
+  std::size_t offset_;
+  MappedFile* file_;
+  std::vector<char> buffer_;
+  std::size_t buffer_start_ = 0, buffer_length_ = 0;
+};
+
 // A joint's bookkeeping while its block is open.
 struct OpenBlock {
   int joint = -1;  // for an End Site: the parent joint
@@ -213,8 +371,8 @@ std::string block_name(const Skeleton& s, const OpenBlock& b) {
 class Parser {
  public:
   Parser(std::string_view text, std::string_view file, const BvhReadOptions& options,
-         void (*release)(void*, std::size_t), void* release_context)
-      : lex_(text, file), options_(options), release_(release), release_context_(release_context) {}
+         MappedFile* mapped)
+      : lex_(text, file), options_(options), mapped_(mapped) {}
 
   Clip run() {
     parse_hierarchy();
@@ -520,13 +678,14 @@ class Parser {
     std::size_t next_check = start + kCheckEvery;
     std::size_t frame = 0;
     std::size_t line = lex_.line();
-    std::size_t p = start;
-    const char* const base = text.data();
-    while (p < text.size()) {
-      const char* nl = static_cast<const char*>(std::memchr(base + p, '\n', text.size() - p));
-      const std::size_t line_end = nl ? static_cast<std::size_t>(nl - base) : text.size();
-      const std::string_view line_text(base + p, line_end - p);
-      const bool last_unterminated = nl == nullptr;
+    // Where the end of the text is, for "the file ends after ..." (no line after the last).
+    std::size_t eof_line = line, eof_column = start - lex_.line_start() + 1;
+    MotionLines lines(text, start, mapped_);
+    std::string_view line_text;
+    bool terminated = true;
+    while (lines.next(line_text, terminated)) {
+      const std::size_t p = lines.offset() - line_text.size() - (terminated ? 1 : 0);
+      const bool last_unterminated = !terminated;
       if (frame == capacity) {
         // Past the declared count only blank lines may follow, unless recovering; below it
         // the reservation was capped by the bytes (an absurd count), so grow.
@@ -581,14 +740,15 @@ class Parser {
                         " values, expected " + std::to_string(n) + " (a frame is one line)");
         }
       }
-      p = nl ? line_end + 1 : text.size();
+      eof_line = terminated ? line + 1 : line;
+      eof_column = terminated ? 1 : line_text.size() + 1;
       ++line;
-      if (p >= next_check) {
-        next_check = p + kCheckEvery;
-        if (options_.progress &&
-            !options_.progress(static_cast<double>(p) / static_cast<double>(text.size())))
+      if (lines.offset() >= next_check) {
+        next_check = lines.offset() + kCheckEvery;
+        if (options_.progress && !options_.progress(static_cast<double>(lines.offset()) /
+                                                    static_cast<double>(text.size())))
           lex_.fail(line, 1, "cancelled");
-        if (release_) release_(release_context_, p);
+        lines.release();
       }
     }
     if (frame < declared && absurd && !options_.recover) {
@@ -601,7 +761,7 @@ class Parser {
     if (frame < declared) {
       const std::string what = "the file ends after " + std::to_string(frame) + " of " +
                                std::to_string(declared) + " declared frames";
-      if (!options_.recover) fail_at_end(what);
+      if (!options_.recover) lex_.fail(eof_line, eof_column, what);
       clip_.warnings.push_back(what);
     } else if (frame > declared) {
       clip_.warnings.push_back("kept " + std::to_string(frame - declared) + " frames beyond the " +
@@ -610,16 +770,6 @@ class Parser {
     values.resize(frame * n);  // drops a slot left by a blank or dropped last line
     clip_.frame_count = frame;
     if (options_.progress) options_.progress(1.0);
-  }
-
-  // An error at the end of the text (only on the error path: counting lines is O(size)).
-  [[noreturn]] void fail_at_end(const std::string& message) {
-    const std::string_view text = lex_.text();
-    const std::size_t lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-    const std::size_t last_nl = text.rfind('\n');
-    const std::size_t column =
-        last_nl == std::string_view::npos ? text.size() + 1 : text.size() - last_nl;
-    lex_.fail(lines + 1, column, message);
   }
 
   [[noreturn]] void fail_value(std::size_t line, std::string_view line_text,
@@ -643,90 +793,21 @@ class Parser {
 
   Lexer lex_;
   const BvhReadOptions& options_;
-  void (*release_)(void*, std::size_t);
-  void* release_context_;
+  MappedFile* mapped_;  // null for an in-memory text
   Clip clip_;
   Token motion_keyword_;
-};
-
-// A read-only private mapping of a whole file, released page by page as parsing advances.
-class MappedFile {
- public:
-  MappedFile(const std::filesystem::path& path) : name_(path.string()) {
-    fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd_ < 0) fail("cannot open: " + std::string(std::strerror(errno)));
-    struct stat st {};
-    if (::fstat(fd_, &st) != 0) fail("cannot stat: " + std::string(std::strerror(errno)));
-    if (S_ISDIR(st.st_mode)) fail("is a directory");
-    if (S_ISREG(st.st_mode)) {
-      size_ = static_cast<std::size_t>(st.st_size);
-      if (size_ == 0) return;
-      void* m = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd_, 0);
-      if (m != MAP_FAILED) {
-        data_ = static_cast<const char*>(m);
-        ::madvise(m, size_, MADV_SEQUENTIAL);
-        return;
-      }
-    }
-    // Not mappable (a pipe, a special file): read it once into memory.
-    char buffer[1 << 16];
-    while (true) {
-      const ssize_t got = ::read(fd_, buffer, sizeof buffer);
-      if (got < 0 && errno == EINTR) continue;
-      if (got < 0) fail("cannot read: " + std::string(std::strerror(errno)));
-      if (got == 0) break;
-      fallback_.append(buffer, static_cast<std::size_t>(got));
-    }
-    size_ = fallback_.size();
-  }
-  ~MappedFile() {
-    if (data_) ::munmap(const_cast<char*>(data_), size_);
-    if (fd_ >= 0) ::close(fd_);
-  }
-  MappedFile(const MappedFile&) = delete;
-  MappedFile& operator=(const MappedFile&) = delete;
-
-  std::string_view text() const {
-    return data_ ? std::string_view(data_, size_) : std::string_view(fallback_);
-  }
-  // Drops the pages before `offset` from memory; they are not read again.
-  static void release(void* self_ptr, std::size_t offset) {
-    auto* self = static_cast<MappedFile*>(self_ptr);
-    if (!self->data_) return;
-    const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
-    const std::size_t end = offset / page * page;
-    if (end > self->released_) {
-      ::madvise(const_cast<char*>(self->data_) + self->released_, end - self->released_,
-                MADV_DONTNEED);
-      self->released_ = end;
-    }
-  }
-
- private:
-  [[noreturn]] void fail(std::string message) {
-    if (fd_ >= 0) ::close(fd_);
-    fd_ = -1;
-    throw BvhError(name_, 0, 0, std::move(message));
-  }
-
-  std::string name_;
-  int fd_ = -1;
-  const char* data_ = nullptr;
-  std::size_t size_ = 0;
-  std::size_t released_ = 0;
-  std::string fallback_;
 };
 
 }  // namespace
 
 Clip read_bvh(std::string_view text, std::string_view file_name, const BvhReadOptions& options) {
-  return Parser(text, file_name, options, nullptr, nullptr).run();
+  return Parser(text, file_name, options, nullptr).run();
 }
 
 Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options) {
   MappedFile file(path);
   const std::string name = path.string();
-  return Parser(file.text(), name, options, &MappedFile::release, &file).run();
+  return Parser(file.text(), name, options, &file).run();
 }
 
 }  // namespace mocap

@@ -26,6 +26,7 @@
 
 #include "stream/bvh_reader.h"
 #include "stream/bvh_writer.h"
+#include "stream/motion_line.h"
 #include "stream/neuron_skeleton.h"
 
 using namespace mocap;
@@ -101,6 +102,25 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
+// The shared motion-line parser alone (line split + parse_motion_line), same array: the
+// part of the reader's cost that the live text decoder shares.
+std::size_t motion_line_parse(std::string_view motion, std::vector<float>& out) {
+  const char* p = motion.data();
+  const char* const end = p + motion.size();
+  std::size_t frames = 0;
+  while (p < end && (frames + 1) * 354 <= out.size()) {
+    const char* nl =
+        static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!nl) nl = end;
+    const MotionLineResult r =
+        parse_motion_line(std::string_view(p, static_cast<std::size_t>(nl - p)),
+                          std::span<float>(out.data() + frames * 354, 354));
+    frames += r.ok() && r.count == 354;
+    p = nl + 1;
+  }
+  return frames;
+}
+
 template <class F>
 double best_seconds(int runs, F&& f) {
   double best = 1e30;
@@ -144,7 +164,12 @@ int main(int argc, char** argv) {
     const double motion_mb = static_cast<double>(motion.size()) / 1e6;
     std::printf("baseline from_chars loop: %.0f MB/s (motion text %.1f MB, in memory)\n",
                 motion_mb / baseline_s, motion_mb);
-    baseline_s *= mb / motion_mb;  // same bytes as the whole file, for the ratio
+    std::size_t lines = 0;
+    const double line_s = best_seconds(3, [&] { lines = motion_line_parse(motion, floats); });
+    if (lines != frames) std::printf("parse_motion_line parsed %zu frames?\n", lines);
+    std::printf("parse_motion_line alone: %.0f MB/s   ratio to baseline %.2f\n", motion_mb / line_s,
+                baseline_s / line_s);
+    baseline_s *= mb / motion_mb;  // same bytes as the whole file, for the ratios below
     std::size_t count = 0;
     memory_s = best_seconds(3, [&] { count = read_bvh(text).frame_count; });
     if (count != frames) std::printf("read_bvh read %zu frames?\n", count);
