@@ -1,6 +1,7 @@
 // The BVH reader: an iterative hierarchy parser (no recursion, so nesting depth cannot
 // overflow the stack) and a motion loop that hands each line to parse_motion_line, writing
-// straight into the clip's float array.
+// straight into the clip's float array (reserved from the declared count only after checking
+// it against the bytes left).
 #include "stream/bvh_reader.h"
 
 #include <fcntl.h>
@@ -194,7 +195,8 @@ void prefer_huge_pages(std::vector<float>& values) {
 #endif
 }
 
-// A read-only private mapping of a whole file, released page by page as parsing advances.
+// A read-only private mapping of a whole file (pages already parsed can be dropped), or the
+// file read into memory when it cannot be mapped.
 class MappedFile {
  public:
   MappedFile(const std::filesystem::path& path) : name_(path.string()) {

@@ -43,8 +43,9 @@ inline constexpr std::size_t kBvhMaxNameLength = 1024;  // bytes of a joint name
 // every real writer does that, and it is what lets an error name the frame that is short.
 Clip read_bvh(std::string_view text, std::string_view file_name = "<memory>",
               const BvhReadOptions& options = {});
-// Memory-maps the file and parses it in place; already parsed motion text is released as
-// the reader goes, so peak memory is about the float data plus a small window.
+// Parses the header in place from a memory mapping and streams the motion through a 1 MB
+// pread() buffer, so peak memory is the float data plus about a megabyte (a single line
+// longer than the buffer is read from the mapping, which costs that line's size).
 Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 }  // namespace mocap
