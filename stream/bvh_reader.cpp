@@ -387,6 +387,8 @@ class Parser {
 
   void parse_hierarchy() {
     const Token first = lex_.next();
+    if (first.text.starts_with("\xFF\xFE") || first.text.starts_with("\xFE\xFF"))
+      lex_.fail(first, "the file is UTF-16 text; a BVH file is ASCII (or UTF-8)");
     if (!iequals(first.text, "HIERARCHY"))
       lex_.fail(first, "expected HIERARCHY, found " + quote(first.text));
     while (true) {

@@ -102,6 +102,8 @@ std::vector<Case> cases() {
        "expected HIERARCHY, found 'HIERARCH'"},
       {"binary junk", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11), 1, 1,
        "expected HIERARCHY, found '\\x89PNG'"},
+      {"UTF-16", std::string("\xFF\xFEH\0I\0", 6), 1, 1,
+       "the file is UTF-16 text; a BVH file is ASCII (or UTF-8)"},
       {"only HIERARCHY", "HIERARCHY\n", 2, 1, "unexpected end of file: expected ROOT"},
       {"no ROOT", "HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 1\n", 2, 1,
        "HIERARCHY has no ROOT before MOTION"},
