@@ -101,7 +101,7 @@ TEST_CASE("reader -> writer -> reader keeps the skeleton and every value bit for
   }
 }
 
-TEST_CASE("the Neuron recordings are recognised as Axis Neuron; the generic ones are not") {
+TEST_CASE("the Neuron recordings are recognised as Axis Neuron, the generic ones are not") {
   if (!test::have_shared_data()) return;
   for (const Expected& e : kFiles) {
     CAPTURE(e.file);
