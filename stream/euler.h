@@ -30,3 +30,15 @@ glm::mat3 axis_rotation(Axis axis, float degrees);
 glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);
 
 }  // namespace mocap
+
+namespace mocap {
+// The inverse of euler_to_matrix: angles (degrees, channel order) with the middle angle in
+// [-90, 90] and the others in (-180, 180]. At gimbal lock (middle angle +-90) the third
+// angle is set to 0; the matrix still round-trips.
+glm::vec3 matrix_to_euler(EulerOrder order, const glm::mat3& m);
+// The same rotation as angles nearest to `reference` (e.g. the previous frame's angles):
+// of the two equivalent triples (a, b, c) and (a + 180, 180 - b, c + 180), each angle
+// unwrapped by whole turns toward the reference, the one closer to it. Keeps curves
+// continuous across +-180 and beyond.
+glm::vec3 matrix_to_euler_near(EulerOrder order, const glm::mat3& m, const glm::vec3& reference);
+}  // namespace mocap

@@ -31,10 +31,14 @@ if(MOCAP_BUILD_TESTS)
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endfunction()
 
-  mocap_test_suite(mocap_unit_tests unit unit)
+  mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer)
+    if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
+      target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
+      add_dependencies(mocap_golden_tests mocap-viewer)
+    endif()
   endif()
 
   # Command-line contract of the one-shot file commands (exit codes and output format).
@@ -68,6 +72,8 @@ if(MOCAP_BUILD_TESTS)
 endif()
 
 if(MOCAP_FUZZ)
+  # The library under test needs coverage instrumentation too, or libFuzzer fuzzes blind.
+  target_compile_options(mocap_stream PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(src ${fuzz_sources})
     get_filename_component(stem ${src} NAME_WE)
