@@ -6,12 +6,14 @@
 // VmHWM (peak resident set, which counts the file's mapped pages as well as the heap)
 // before and after read_bvh_file, growth divided by frames * values * sizeof(float).
 //
+// Times are CPU time of the reading thread, best of 3.
+//
 // Usage: bench_bvh_reader [FRAMES]  (default 100000; the file goes to the temp dir)
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -24,10 +26,10 @@
 
 #include "stream/bvh_reader.h"
 #include "stream/bvh_writer.h"
+#include "stream/motion_line.h"
 #include "stream/neuron_skeleton.h"
 
 using namespace mocap;
-using Clock = std::chrono::steady_clock;
 
 namespace {
 
@@ -92,13 +94,40 @@ std::size_t baseline_parse(std::string_view motion, std::vector<float>& out) {
   return static_cast<std::size_t>(dst - out.data());
 }
 
+// Best of `runs` in CPU seconds of this thread (user + system, so page faults count):
+// other processes on a shared machine then do not skew the ratio the way wall time would.
+double thread_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// The shared motion-line parser alone (line split + parse_motion_line), same array: the
+// part of the reader's cost that the live text decoder shares.
+std::size_t motion_line_parse(std::string_view motion, std::vector<float>& out) {
+  const char* p = motion.data();
+  const char* const end = p + motion.size();
+  std::size_t frames = 0;
+  while (p < end && (frames + 1) * 354 <= out.size()) {
+    const char* nl =
+        static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+    if (!nl) nl = end;
+    const MotionLineResult r =
+        parse_motion_line(std::string_view(p, static_cast<std::size_t>(nl - p)),
+                          std::span<float>(out.data() + frames * 354, 354));
+    frames += r.ok() && r.count == 354;
+    p = nl + 1;
+  }
+  return frames;
+}
+
 template <class F>
 double best_seconds(int runs, F&& f) {
   double best = 1e30;
   for (int r = 0; r < runs; ++r) {
-    const auto t0 = Clock::now();
+    const double t0 = thread_cpu_seconds();
     f();
-    best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
+    best = std::min(best, thread_cpu_seconds() - t0);
   }
   return best;
 }
@@ -135,7 +164,12 @@ int main(int argc, char** argv) {
     const double motion_mb = static_cast<double>(motion.size()) / 1e6;
     std::printf("baseline from_chars loop: %.0f MB/s (motion text %.1f MB, in memory)\n",
                 motion_mb / baseline_s, motion_mb);
-    baseline_s *= mb / motion_mb;  // same bytes as the whole file, for the ratio
+    std::size_t lines = 0;
+    const double line_s = best_seconds(3, [&] { lines = motion_line_parse(motion, floats); });
+    if (lines != frames) std::printf("parse_motion_line parsed %zu frames?\n", lines);
+    std::printf("parse_motion_line alone: %.0f MB/s   ratio to baseline %.2f\n", motion_mb / line_s,
+                baseline_s / line_s);
+    baseline_s *= mb / motion_mb;  // same bytes as the whole file, for the ratios below
     std::size_t count = 0;
     memory_s = best_seconds(3, [&] { count = read_bvh(text).frame_count; });
     if (count != frames) std::printf("read_bvh read %zu frames?\n", count);
