@@ -11,6 +11,7 @@
 
 #include "app/viewer_options.h"
 #include "stream/bvh_reader.h"
+#include "stream/demo_clip.h"
 #include "stream/neuron_skeleton.h"
 #include "stream/stream_client.h"
 #include "stream/stream_server.h"
@@ -69,9 +70,9 @@ int run_headless_record(const ViewerOptions& o) {
     ServerOptions s;
     s.port = 0;
     s.loop = true;
-    s.rate_hz = 60.0;
+    s.rate_hz = 0.0;  // the clip's own rate
     try {
-      demo = std::make_unique<StreamServer>(make_synthetic_clip(180, 600, 1.0 / 60.0), s);
+      demo = std::make_unique<StreamServer>(make_demo_clip(), s);
       demo->start();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: cannot start the demo sender: %s\n", e.what());
