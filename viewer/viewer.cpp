@@ -178,10 +178,52 @@ void Viewer::frame_hand(const Scene& scene, Side side) {
     lo = glm::min(lo, av.pose.end_site_position[e] + av.offset);
     hi = glm::max(hi, av.pose.end_site_position[e] + av.offset);
   }
-  // Look at the back of the hand from a little in front: in the T-pose the palm faces down
-  // and the thumb points forward (+z), so every finger and the thumb are apart on screen.
+  // Prefer the back of the hand seen from a little in front: in the T-pose the palm faces
+  // down and the thumb points forward (+z), so every finger and the thumb are apart on
+  // screen. With the arms down that view can look through the thigh or the torso, so take
+  // the first of a few directions whose line of sight no other bone comes near.
   const glm::mat3 r(av.pose.joint_global[static_cast<std::size_t>(hand)]);
-  camera_.look_along(-(r * glm::normalize(glm::vec3(0.0f, 1.0f, 0.55f))));
+  const glm::vec3 centre = 0.5f * (lo + hi);
+  const glm::vec3 back = glm::normalize(r * glm::vec3(0.0f, 1.0f, 0.55f));
+  glm::vec3 outward = centre - av.joint_position(0);
+  outward.y = 0.0f;
+  outward = glm::length(outward) > 1e-3f ? glm::normalize(outward) : glm::vec3(1, 0, 0);
+  const glm::vec3 front(0.0f, 0.0f, 1.0f), up(0.0f, 1.0f, 0.0f);
+  const glm::vec3 candidates[] = {back, glm::normalize(back + outward),
+                                  glm::normalize(outward + 0.6f * front + 0.3f * up),
+                                  glm::normalize(front + 0.3f * outward + 0.3f * up),
+                                  glm::normalize(outward - 0.6f * front + 0.3f * up)};
+  // Score a direction by how much of the rest of the body stands between that camera and
+  // the hand, inside the view cone: sample every other bone and count the samples in front.
+  const float radius = 0.5f * glm::length(hi - lo) * 1.15f + 1.0f;
+  const float distance = 2.6f * radius;
+  const float cone = std::cos(glm::radians(32.0f));
+  auto occluders = [&](const glm::vec3& d) {
+    const glm::vec3 eye = centre + d * distance;
+    int count = 0;
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+      const int parent = joints[j].parent;
+      if (parent < 0 || below[j] || av.joints[j].hidden || static_cast<int>(j) == hand) continue;
+      const glm::vec3 a = av.joint_position(static_cast<std::size_t>(parent)),
+                      b = av.joint_position(j);
+      for (int k = 0; k <= 8; ++k) {
+        const glm::vec3 to = glm::mix(a, b, static_cast<float>(k) / 8.0f) - eye;
+        const float depth = glm::dot(to, -d);
+        if (depth > 0.0f && depth < distance - 0.3f * radius &&
+            depth > cone * glm::length(to))
+          ++count;
+      }
+    }
+    return count;
+  };
+  glm::vec3 best = candidates[0];
+  int best_count = 1 << 30;
+  for (const glm::vec3& d : candidates) {
+    const int c = occluders(d);
+    if (c < best_count) best = d, best_count = c;
+    if (c == 0) break;
+  }
+  camera_.look_along(-best);
   camera_.frame_box(lo, hi, view_aspect(), 1.15f);
 }
 
