@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,10 +46,18 @@ long status_kb(const char* key) {
   return -1;
 }
 
+// CPU time, not wall time: the machine is shared, and a bound must not fail because other
+// processes ran (a real hang is caught by the wall-clock kill in read_in_child).
+double process_cpu_seconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 struct Outcome {
   enum Kind { BvhErrorThrown, NoError, OtherException, Crashed, Hung } kind = Crashed;
   std::string what;
-  double seconds = 0;
+  double seconds = 0;  // CPU seconds of the read
   long peak_growth_kb = 0;
 };
 
@@ -70,7 +79,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
     ::close(fds[0]);
     ChildReport r{};
     const long before = status_kb("VmHWM:");
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = process_cpu_seconds();
     try {
       read_bvh_file(path);
       r.kind = Outcome::NoError;
@@ -81,7 +90,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
       r.kind = Outcome::OtherException;
       std::snprintf(r.what, sizeof r.what, "%s", e.what());
     }
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.seconds = process_cpu_seconds() - t0;
     r.peak_growth_kb = status_kb("VmHWM:") - before;
     const ssize_t written = ::write(fds[1], &r, sizeof r);
     ::_exit(written == static_cast<ssize_t>(sizeof r) ? 0 : 1);
