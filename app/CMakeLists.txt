@@ -4,7 +4,12 @@ add_executable(mocap-viewer ${MOCAP_VIEWER_APP_SOURCES})
 target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_warnings)
 target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
 if(MOCAP_BUILD_VIEWER)
-  target_link_libraries(mocap-viewer PRIVATE mocap_viewer)
+  # The window session's logic (playback, background opens, settings), shared with the tests.
+  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp)
+  target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream Threads::Threads
+                        PRIVATE mocap_warnings)
+  target_link_libraries(mocap-viewer PRIVATE mocap_viewer mocap_app)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)
 endif()
 

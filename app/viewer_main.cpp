@@ -42,19 +42,39 @@ int main(int argc, char** argv) {
   cli.add_option("--overlay-parts", o.overlay_parts, "which labels: all|body|hands")
       ->check(CLI::IsMember({"all", "body", "hands"}));
   cli.add_option("--panels", o.panels,
-                 "panels: comma list of connection,settings,bones,status,help, or all, none "
-                 "(default: none in a --screenshot, all but help in a window)");
+                 "panels: comma list of connection,settings,bones,status,help,timeline,curves,"
+                 "menu, or all, none (default: none in a --screenshot; in a window all but "
+                 "help and curves)");
   cli.add_option("--order", o.order, "rotation order of the live stream (default YXZ)")
       ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, CLI::ignore_case));
   cli.add_option("--variant", o.variant, "skeleton names of the live stream")
       ->check(CLI::IsMember({"axis-neuron", "axis-studio"}));
   cli.add_option("--select", o.select, "selected bone, by name or stream index");
   cli.add_option("--units", o.units, "display units: cm|m")->check(CLI::IsMember({"cm", "m"}));
+  cli.add_option("--speed", o.speed, "playback speed, 0.1 .. 4 (default 1)")
+      ->check(CLI::Range(0.1, 4.0));
+  cli.add_flag("--loop,!--no-loop", o.loop, "loop playback (default) or stop at the out frame");
+  cli.add_option("--range", o.range, "play only frames IN:OUT (inclusive)");
+  cli.add_option("--interp", o.interp, "between frames: nearest|linear (default linear)")
+      ->check(CLI::IsMember({"nearest", "linear"}));
+  cli.add_flag("--root-in-place", o.root_in_place, "keep the root's horizontal position at 0");
+  cli.add_option("--time", o.time, "start time in seconds (instead of --frame)")
+      ->check(CLI::NonNegativeNumber);
+  auto* play = cli.add_flag("--play", o.play, "start playing (default in a window)");
+  cli.add_flag("--pause", o.pause, "start paused (default in a --screenshot)")->excludes(play);
+  cli.add_option("--trail", o.trail, "draw a fading trail behind JOINT (name or stream index)");
+  cli.add_option("--trail-seconds", o.trail_seconds, "trail length in seconds (default 2)")
+      ->check(CLI::Range(0.05, 60.0));
+  auto* config = cli.add_option("--config", o.config, "settings file to read and save");
+  cli.add_flag("--no-config", o.no_config, "neither read nor save the settings file")
+      ->excludes(config);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e);
   }
+  for (const CLI::Option* opt : cli.get_options())
+    if (opt->count() > 0 && !opt->get_lnames().empty()) o.given.push_back(opt->get_lnames()[0]);
   if (cli.count("--connect") && o.connect.empty()) o.connect = "127.0.0.1:7001";
 
   if (o.info) return mocap::app::run_info(o);

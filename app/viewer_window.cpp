@@ -1,6 +1,7 @@
 // mocap-viewer's run_viewer: the interactive window, or --headless --screenshot through
-// OSMesa. Maps the command line onto ViewerSettings, loads FILE (or the Neuron T-pose),
-// runs the frame loop and acts on the viewer's requests.
+// OSMesa. Maps settings.ini and the command line onto ViewerSettings, loads FILE (or the
+// Neuron T-pose), runs the frame loop (playback, background opens) and acts on the viewer's
+// requests; saves the settings when the window closes.
 #include "app/viewer_options.h"
 
 #ifndef MOCAP_HAVE_VIEWER
@@ -20,14 +21,13 @@ int run_viewer(const ViewerOptions&) {
 #include <filesystem>
 #include <string>
 
+#include "app/playback_source.h"
+#include "app/session_settings.h"
+#include "stream/bvh_reader.h"
 #include "stream/neuron_skeleton.h"
+#include "stream/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
-
-#if __has_include("stream/bvh_reader.h")
-#include "stream/bvh_reader.h"
-#define MOCAP_HAVE_BVH_READER 1
-#endif
 
 namespace mocap::app {
 namespace {
@@ -60,7 +60,9 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
   const bool screenshot = !o.screenshot.empty();
   const std::string panels = !o.panels.empty() ? o.panels
                              : screenshot      ? std::string("none")
-                                               : std::string("connection,settings,bones,status");
+                                               : std::string(
+                                                     "connection,settings,bones,status,"
+                                                          "timeline,menu");
   if (!viewer::parse_panels(panels, s.panels, error)) {
     error = "--panels: " + error;
     return false;
@@ -89,16 +91,17 @@ int find_bone(const viewer::Avatar& av, const std::string& text) {
   return -1;
 }
 
-struct Playback {
-  bool have_clip = false;
-  Clip clip;
-  std::size_t frame = 0;
-  double accumulated = 0.0;
-};
-
 }  // namespace
 
-int run_viewer(const ViewerOptions& o) {
+int run_viewer(const ViewerOptions& command_line) {
+  // settings.ini gives the defaults of a window session; the command line wins where given.
+  ViewerOptions o = command_line;
+  const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
+  Settings user;
+  if (settings_path) {
+    user = load_session_settings(*settings_path);
+    apply_settings_to_options(user, o);
+  }
   viewer::ViewerSettings settings;
   std::string error;
   if (!settings_from_options(o, settings, error)) {
@@ -111,53 +114,61 @@ int run_viewer(const ViewerOptions& o) {
                  "(or --connect/--demo with --record)\n");
     return 2;
   }
+  if (settings_path && !o.headless) {
+    // The window layout lives next to the settings file.
+    settings.imgui_ini =
+        (o.config.empty() ? imgui_ini_path()
+                          : std::filesystem::path(o.config).parent_path() / "imgui.ini")
+            .string();
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(settings.imgui_ini).parent_path(),
+                                        ec);
+  }
 
   viewer::Scene scene;
   scene.avatars.emplace_back();
   viewer::Avatar& avatar = scene.avatars.back();
-  Playback playback;
+  PlaybackSource playback;
   if (!o.file.empty()) {
-#ifdef MOCAP_HAVE_BVH_READER
+    Clip clip;
     try {
-      playback.clip = read_bvh_file(o.file, BvhReadOptions{});
+      clip = read_bvh_file(o.file, BvhReadOptions{});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: %s\n", e.what());
       return 1;
     }
-    playback.have_clip = true;
-    if (o.frame < 0 || (playback.clip.frame_count > 0 &&
-                        static_cast<std::size_t>(o.frame) >= playback.clip.frame_count)) {
-      std::fprintf(stderr, "mocap-viewer: --frame %d: %s has %zu frames (0..%zu)\n", o.frame,
-                   o.file.c_str(), playback.clip.frame_count,
-                   playback.clip.frame_count ? playback.clip.frame_count - 1 : 0);
+    install_clip(scene, playback, std::move(clip), o.file);
+    if (!apply_start_options(playback, o, o.screenshot.empty(), error)) {
+      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
       return 2;
     }
-    playback.frame = static_cast<std::size_t>(o.frame);
-    avatar.name = std::filesystem::path(o.file).stem().string();
-    avatar.set_skeleton(playback.clip.skeleton);
-    if (playback.clip.frame_count > 0) avatar.set_values(playback.clip.frame(playback.frame));
-    scene.source = "file " + std::filesystem::path(o.file).filename().string();
-    scene.frame_count = playback.clip.frame_count;
-    scene.frame_index = playback.frame;
-    scene.playing = o.screenshot.empty() && playback.clip.frame_count > 1;
-#else
-    std::fprintf(stderr, "mocap-viewer: this build has no BVH reader yet; cannot open %s\n",
-                 o.file.c_str());
-    return 1;
-#endif
+    playback.update_avatar(scene.avatars[0]);
+    playback.describe(scene);
+    if (settings_path) add_recent_file(user, std::filesystem::absolute(o.file).string());
   } else {
     avatar.name = "T-pose";
     avatar.set_skeleton(
         neuron_skeleton(StreamLayout{settings.variant, false, false, settings.order}));
     scene.source = "T-pose (" + std::string(to_string(settings.variant)) + ", no data)";
   }
+  settings.recent_files = user.recent_files;
   if (!o.select.empty()) {
-    scene.selected_joint = find_bone(avatar, o.select);
+    scene.selected_joint = find_bone(scene.avatars[0], o.select);
     if (scene.selected_joint < 0) {
       std::fprintf(stderr, "mocap-viewer: --select %s: no such bone (name or stream index)\n",
                    o.select.c_str());
       return 2;
     }
+  }
+  scene.trail.trail.set_length(o.trail_seconds);
+  if (!o.trail.empty()) {
+    scene.trail.joint = find_bone(scene.avatars[0], o.trail);
+    if (scene.trail.joint < 0) {
+      std::fprintf(stderr, "mocap-viewer: --trail %s: no such joint (name or stream index)\n",
+                   o.trail.c_str());
+      return 2;
+    }
+    playback.prime_trail(scene);
   }
 
   std::unique_ptr<viewer::RenderBackend> backend;
@@ -184,10 +195,23 @@ int run_viewer(const ViewerOptions& o) {
   }
   if (scene.selected_joint >= 0) view.select(scene, 0, scene.selected_joint);
   viewer::ConnectionView connection;  // no live client wired here: shows "disconnected"
+  apply_settings_to_connection(user, connection);
+
+  // One frame of file playback: the clock, avatar 0's pose, the timeline and the trail.
+  auto step_playback = [&](double dt) {
+    if (!playback.has_clip()) return;
+    playback.advance(dt);
+    playback.update_avatar(scene.avatars[0]);
+    playback.describe(scene);
+    scene.record_live_samples(playback.clock().time());
+  };
 
   if (!o.screenshot.empty()) {
     // ImGui tables settle on their second frame: render three, then read the third.
-    for (int i = 0; i < 3; ++i) view.frame(scene, connection, 1.0f / 60.0f);
+    for (int i = 0; i < 3; ++i) {
+      if (i) step_playback(1.0 / 60.0);  // --play: the fixed clock moves it
+      view.frame(scene, connection, 1.0f / 60.0f);
+    }
     std::vector<unsigned char> rgba;
     glm::ivec2 size;
     view.read_pixels(rgba, size);
@@ -199,6 +223,7 @@ int run_viewer(const ViewerOptions& o) {
     return 0;
   }
 
+  BackgroundLoad loader;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last = start;
@@ -208,33 +233,68 @@ int run_viewer(const ViewerOptions& o) {
     if (o.duration > 0 && std::chrono::duration<double>(now - start).count() >= o.duration) break;
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
-    if (playback.have_clip && scene.playing && playback.clip.frame_count > 1) {
-      const double frame_time = playback.clip.frame_time > 0 ? playback.clip.frame_time : 1.0 / 60;
-      playback.accumulated += dt;
-      while (playback.accumulated >= frame_time) {
-        playback.accumulated -= frame_time;
-        playback.frame = (playback.frame + 1) % playback.clip.frame_count;
+    // A file opening in the background: progress now, the clip when it is done.
+    scene.file.loading = loader.active();
+    scene.file.progress = static_cast<float>(loader.progress());
+    std::optional<Clip> loaded;
+    if (std::string load_error; loader.poll(loaded, load_error)) {
+      scene.file.loading = false;
+      const std::string path = loader.path().string();
+      if (loaded) {
+        for (const std::string& w : loaded->warnings)
+          std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), w.c_str());
+        install_clip(scene, playback, std::move(*loaded), path);
+        playback.clock().play();
+        add_recent_file(user, std::filesystem::absolute(path).string());
+        view.settings().recent_files = user.recent_files;
+        scene.file.message = "opened " + path;
+        if (scene.trail.joint >= 0) playback.prime_trail(scene);
+      } else if (load_error == "cancelled") {
+        scene.file.message = "cancelled opening " + path;
+      } else {
+        scene.file.error = load_error;
+        ++scene.file.error_serial;
+        std::fprintf(stderr, "mocap-viewer: %s\n", load_error.c_str());
       }
-      avatar.set_values(playback.clip.frame(playback.frame));
-      scene.frame_index = playback.frame;
     }
+    step_playback(dt);
     const viewer::UiRequests& req = view.frame(scene, connection, static_cast<float>(dt));
     if (req.quit) break;
-    if (req.toggle_pause && playback.have_clip) scene.playing = !scene.playing;
-    if (req.step_frames && playback.have_clip && playback.clip.frame_count > 0) {
-      scene.playing = false;
-      const std::size_t n = playback.clip.frame_count;
-      playback.frame = (playback.frame + n + static_cast<std::size_t>(req.step_frames + n)) % n;
-      avatar.set_values(playback.clip.frame(playback.frame));
-      scene.frame_index = playback.frame;
+    if (playback.apply(req)) {
+      playback.update_avatar(scene.avatars[0]);
+      playback.describe(scene);
+      if (scene.trail.joint >= 0) playback.prime_trail(scene);
     }
-    if ((req.order || req.variant) && !playback.have_clip) {
+    if (req.open_path) {
+      loader.start(*req.open_path);
+      scene.file.loading = true;
+      scene.file.loading_path = *req.open_path;
+      scene.file.progress = 0.0f;
+    }
+    if (req.cancel_load) loader.cancel();
+    if (req.export_csv) export_csv(scene, playback, *req.export_csv, scene.file.message);
+    if (req.trail_joint) {
+      scene.trail.avatar = scene.selected_avatar;
+      scene.trail.joint = *req.trail_joint;
+      playback.prime_trail(scene);
+    }
+    if (req.trail_seconds) scene.trail.trail.set_length(*req.trail_seconds);
+    if (req.host) connection.host = *req.host;
+    if (req.port) connection.port = *req.port;
+    if (req.udp) connection.udp = *req.udp;
+    if ((req.order || req.variant) && !playback.has_clip()) {
       // The T-pose stands for the live layout: rebuild it with the new names / order.
       const auto& s = view.settings();
-      avatar.set_skeleton(neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
+      scene.avatars[0].set_skeleton(
+          neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
       scene.source = "T-pose (" + std::string(to_string(s.variant)) + ", no data)";
       scene.selected_joint = -1;
     }
+  }
+  if (settings_path) {
+    const Settings saved = settings_from_session(user, view.settings(), playback, connection);
+    if (std::string save_error; !save_settings(saved, *settings_path, &save_error))
+      std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
   }
   return 0;
 }

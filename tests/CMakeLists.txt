@@ -34,7 +34,7 @@ if(MOCAP_BUILD_TESTS)
   mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
   if(MOCAP_BUILD_VIEWER)
-    mocap_test_suite(mocap_golden_tests golden golden mocap_viewer)
+    mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)

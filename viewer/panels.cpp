@@ -11,8 +11,6 @@
 namespace mocap::viewer {
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoSavedSettings;
-
 // Shortest text that reads back as the same float: the value exactly as received.
 const char* exact(float v, char (&buf)[32]) {
   auto [end, ec] = std::to_chars(buf, buf + sizeof buf - 1, v);
@@ -80,9 +78,9 @@ ChannelSlots slots_of(const Joint& joint) {
 
 void Viewer::draw_connection_panel(const ConnectionView& c) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(8, top_margin()), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Connection", &settings_.panels.connection, kPanelFlags)) {
+  if (!ImGui::Begin("Connection", &settings_.panels.connection, panel_window_flags(settings_))) {
     ImGui::End();
     return;
   }
@@ -156,10 +154,11 @@ void Viewer::draw_connection_panel(const ConnectionView& c) {
 void Viewer::draw_settings_panel(const Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   // Bottom-left, above the status line; the connection panel takes the top-left.
-  const float bottom = display.y - 8.0f - (settings_.panels.status ? status_line_height() : 0.0f);
+  const float bottom = display.y - 8.0f - (settings_.panels.status ? status_line_height() : 0.0f) -
+                       (settings_.panels.timeline ? timeline_height() : 0.0f);
   ImGui::SetNextWindowPos(ImVec2(8, bottom), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
   ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Settings", &settings_.panels.settings, kPanelFlags)) {
+  if (!ImGui::Begin("Settings", &settings_.panels.settings, panel_window_flags(settings_))) {
     ImGui::End();
     return;
   }
@@ -235,9 +234,10 @@ void Viewer::draw_bone_table(Scene& scene) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float status_h = settings_.panels.status ? status_line_height() : 0.0f;
   const float width = bone_table_width(display.x);
-  ImGui::SetNextWindowPos(ImVec2(display.x - width - 8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(width, display.y - 16 - status_h), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Bones", &settings_.panels.bones, kPanelFlags)) {
+  ImGui::SetNextWindowPos(ImVec2(display.x - width - 8, top_margin()), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(width, display.y - 8 - top_margin() - status_h),
+                           ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Bones", &settings_.panels.bones, panel_window_flags(settings_))) {
     ImGui::End();
     return;
   }
@@ -488,7 +488,7 @@ void Viewer::draw_help_panel() {
   ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_FirstUseEver,
                           ImVec2(0.5f, 0.5f));
   if (!ImGui::Begin("Help", &settings_.panels.help,
-                    kPanelFlags | ImGuiWindowFlags_AlwaysAutoResize)) {
+                    panel_window_flags(settings_) | ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
   }
@@ -501,11 +501,15 @@ void Viewer::draw_help_panel() {
       {"1 / 2 / 3", "front / side / top view"},
       {"4 or L / 5 or R", "left hand / right hand close-up"},
       {"H", "follow the hips on / off"},
-      {"O", "cycle labels: sensor ID, bone ID, name, none"},
+      {"N", "cycle labels: sensor ID, bone ID, name, none"},
       {"C / S / B / T", "connection / settings / bones / status panel"},
       {"F1 or /", "this help"},
       {"Space", "pause / play (file playback)"},
-      {"Left / Right", "previous / next frame"},
+      {"Left / Right", "previous / next frame (hold to repeat)"},
+      {"Home / End", "go to the in / out frame"},
+      {"I / O", "set the in / out frame to the current frame"},
+      {"Ctrl+O", "open a .bvh file (or drop one on the window)"},
+      {"F12", "save a screenshot (mocap-viewer-NNN.png)"},
       {"Esc", "clear the selection"},
       {"Q", "quit"},
   };

@@ -65,10 +65,20 @@ class OffscreenBackend final : public RenderBackend {
   bool close_ = false;
 };
 
+class WindowBackend;
+WindowBackend* g_window_backend = nullptr;  // GLFW's drop callback has no context pointer we own
+
 class WindowBackend final : public RenderBackend {
  public:
-  explicit WindowBackend(GLFWwindow* window) : window_(window) {}
+  explicit WindowBackend(GLFWwindow* window) : window_(window) {
+    g_window_backend = this;
+    glfwSetDropCallback(window_, [](GLFWwindow*, int count, const char** paths) {
+      if (!g_window_backend) return;
+      for (int i = 0; i < count; ++i) g_window_backend->dropped_.emplace_back(paths[i]);
+    });
+  }
   ~WindowBackend() override {
+    g_window_backend = nullptr;
     glfwDestroyWindow(window_);
     glfwTerminate();
   }
@@ -91,9 +101,16 @@ class WindowBackend final : public RenderBackend {
   void present() override { glfwSwapBuffers(window_); }
   bool interactive() const override { return true; }
   std::string description() const override { return gl_description("GLFW window"); }
+  bool take_dropped_path(std::string& path) override {
+    if (dropped_.empty()) return false;
+    path = std::move(dropped_.front());
+    dropped_.erase(dropped_.begin());
+    return true;
+  }
 
  private:
   GLFWwindow* window_;
+  std::vector<std::string> dropped_;
 };
 
 }  // namespace

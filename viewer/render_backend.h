@@ -24,6 +24,11 @@ class RenderBackend {
   virtual void present() = 0;
   virtual bool interactive() const = 0;
   virtual std::string description() const = 0;  // "OSMesa 3.3 core: llvmpipe ..." for logs
+  // A path dropped onto the window since the last call (oldest first); false when none.
+  virtual bool take_dropped_path(std::string& path) {
+    (void)path;
+    return false;
+  }
 };
 
 // OSMesa core-profile 3.3 context rendering into memory; no X server needed.

@@ -168,4 +168,28 @@ int Avatar::joint_of_row(std::size_t row) const {
   return neuron ? neuron->joint_of_bone[row] : static_cast<int>(row);
 }
 
+void Scene::record_live_samples(double time) {
+  if (selected_avatar >= 0 && static_cast<std::size_t>(selected_avatar) < avatars.size()) {
+    const Avatar& av = avatars[static_cast<std::size_t>(selected_avatar)];
+    if (selected_avatar != history_avatar || selected_joint != history_joint) {
+      angle_history.clear();  // a new bone: its curve starts now
+      history_avatar = selected_avatar;
+      history_joint = selected_joint;
+    }
+    if (selected_joint >= 0 &&
+        static_cast<std::size_t>(selected_joint) < av.skeleton.joints.size() &&
+        av.values.size() == av.skeleton.values_per_frame)
+      angle_history.push(
+          time, joint_rotation_angles(av.skeleton.joints[static_cast<std::size_t>(selected_joint)],
+                                      av.values));
+  }
+  if (trail.joint >= 0 && trail.avatar >= 0 &&
+      static_cast<std::size_t>(trail.avatar) < avatars.size()) {
+    const Avatar& av = avatars[static_cast<std::size_t>(trail.avatar)];
+    if (static_cast<std::size_t>(trail.joint) < av.skeleton.joints.size() &&
+        (trail.trail.empty() || trail.trail.newest().time != time))
+      trail.trail.push(time, av.joint_position(static_cast<std::size_t>(trail.joint)));
+  }
+}
+
 }  // namespace mocap::viewer

@@ -8,9 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "stream/angle_history.h"
+#include "stream/interpolation.h"
 #include "stream/neuron_skeleton.h"
 #include "stream/pose.h"
 #include "stream/skeleton.h"
+#include "stream/trail.h"
 
 namespace mocap::viewer {
 
@@ -62,6 +65,31 @@ struct Avatar {
 
 enum class OverlayMode : std::uint8_t { None, Sensor, Id, Name };
 
+// File playback as the timeline panel shows it (filled by the app; frame_count 0: no clip).
+struct PlaybackView {
+  std::size_t frame = 0, frame_count = 0, in_frame = 0, out_frame = 0;
+  double position = 0.0;  // in frames, with the fraction between two frames
+  double time = 0.0, duration = 0.0, frame_time = 0.0, speed = 1.0;
+  bool playing = false, loop = true, root_in_place = false;
+  InterpolationMode interpolation = InterpolationMode::Linear;
+};
+
+// A file opening in the background and the outcome of the last file action (filled by the app).
+struct FileView {
+  bool loading = false;
+  float progress = 0.0f;  // 0..1 of the file read
+  std::string loading_path;
+  std::string error;     // a failed open ("file:line:col: ..."): shown once in a popup
+  std::string message;   // "wrote x.csv", "cannot write ...": shown in the status line
+  int error_serial = 0;  // bumped by the app on every new error, so the popup opens once each
+};
+
+// A fading trail behind one joint (stream/trail.h); joint -1: off.
+struct TrailView {
+  int avatar = 0, joint = -1;
+  Trail trail{2048, 2.0};
+};
+
 struct Scene {
   std::vector<Avatar> avatars;
   int selected_avatar = 0;
@@ -69,6 +97,21 @@ struct Scene {
   std::string source = "T-pose";  // status line: "live 127.0.0.1:7001", "file x.bvh", "demo"
   std::size_t frame_index = 0, frame_count = 0;
   bool playing = false;
+
+  PlaybackView playback;
+  FileView file;
+  // The clip behind avatar 0 during file playback (the curves panel plots the selected
+  // bone over it); null when live or without a file.
+  const Clip* clip = nullptr;
+  // Live curves: the selected bone's angles over the last seconds. Whoever sets an avatar's
+  // values calls record_live_samples(time) after it (it follows the selection by itself).
+  AngleHistory angle_history{4096, 10.0};
+  int history_avatar = -1, history_joint = -1;  // whose angles angle_history holds
+  TrailView trail;
+
+  // Pushes the selected bone's angles into angle_history and the trail joint's position into
+  // the trail, at `time` seconds (receive time or clip time). Allocation-free.
+  void record_live_samples(double time);
 };
 
 }  // namespace mocap::viewer

@@ -167,7 +167,7 @@ SceneRenderer::~SceneRenderer() {
   if (!solid_program_) return;
   glDeleteProgram(solid_program_);
   glDeleteProgram(grid_program_);
-  for (Mesh* m : {&bone_mesh_, &sphere_mesh_}) {
+  for (Mesh* m : {&bone_mesh_, &sphere_mesh_, &trail_mesh_}) {
     glDeleteVertexArrays(1, &m->vao);
     glDeleteBuffers(1, &m->vertex_buffer);
     glDeleteBuffers(1, &m->instance_buffer);
@@ -200,6 +200,7 @@ bool SceneRenderer::init(std::string& error, int samples) {
 
   make_mesh(bone_mesh_, bone_mesh_data());
   make_mesh(sphere_mesh_, sphere_mesh_data());
+  make_mesh(trail_mesh_, sphere_mesh_data());
 
   const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
   glGenVertexArrays(1, &grid_vao_);
@@ -217,6 +218,7 @@ bool SceneRenderer::init(std::string& error, int samples) {
   bones_.reserve(256);
   joints_.reserve(256);
   bone_owners_.reserve(256);
+  trail_.reserve(2048);
   joint_owners_.reserve(256);
   return true;
 }
@@ -321,6 +323,27 @@ void SceneRenderer::build(const Scene& scene) {
   }
   stats_.bones = bones_.size();
   stats_.joints = joints_.size();
+
+  // The trail: segment i joins points i-1 and i, thin and transparent at the old end.
+  trail_.clear();
+  const TrailView& tv = scene.trail;
+  if (tv.joint >= 0 && tv.avatar >= 0 &&
+      static_cast<std::size_t>(tv.avatar) < scene.avatars.size()) {
+    const Avatar& av = scene.avatars[static_cast<std::size_t>(tv.avatar)];
+    const float base = av.scale * 0.006f;
+    const glm::vec3 colour(0.35f, 0.95f, 0.85f);
+    for (std::size_t i = 1; i < tv.trail.size(); ++i) {
+      const glm::vec3 a = tv.trail[i - 1].position, b = tv.trail[i].position;
+      const float age = tv.trail.age_fraction(i);
+      const float r = base * (0.35f + 0.65f * age);
+      const glm::vec3 d = b - a;
+      const float len = glm::length(d);
+      const glm::vec3 dir = len > 1e-6f ? d / len : glm::vec3(0, 1, 0);
+      // Stretched a radius past both points, so neighbours overlap into one tube.
+      trail_.push_back({glm::vec4(a - dir * r, r), glm::vec4(b + dir * r, 0.0f),
+                        glm::vec4(colour, 0.15f + 0.75f * age)});
+    }
+  }
 }
 
 void SceneRenderer::ensure_target(glm::ivec2 size) {
@@ -434,6 +457,18 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   glDrawElementsInstanced(GL_TRIANGLES, sphere_mesh_.index_count, GL_UNSIGNED_SHORT, nullptr,
                           static_cast<GLsizei>(joints_.size()));
   stats_.draw_calls += 2;
+  if (!trail_.empty()) {
+    // Transparent, depth-tested against the skeleton but not writing depth.
+    upload(trail_mesh_, trail_);
+    glEnable(GL_BLEND);
+    glDepthMask(GL_FALSE);
+    glBindVertexArray(trail_mesh_.vao);
+    glDrawElementsInstanced(GL_TRIANGLES, trail_mesh_.index_count, GL_UNSIGNED_SHORT, nullptr,
+                            static_cast<GLsizei>(trail_.size()));
+    ++stats_.draw_calls;
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+  }
   glBindVertexArray(0);
   end_pass(3);
 

@@ -54,6 +54,8 @@ class SceneRenderer {
   const std::vector<SolidOwner>& bone_owners() const { return bone_owners_; }
   const std::vector<SolidInstance>& joints() const { return joints_; }
   const std::vector<SolidOwner>& joint_owners() const { return joint_owners_; }
+  // The fading trail behind Scene::trail's joint: one stretched sphere per segment.
+  const std::vector<SolidInstance>& trail() const { return trail_; }
   const RenderStats& stats() const { return stats_; }
   int msaa_samples() const { return samples_; }
   void set_profile_passes(bool on) { profile_passes_ = on; }
@@ -69,14 +71,14 @@ class SceneRenderer {
   void ensure_target(glm::ivec2 size);
 
   unsigned solid_program_ = 0, grid_program_ = 0;
-  Mesh bone_mesh_, sphere_mesh_;
+  Mesh bone_mesh_, sphere_mesh_, trail_mesh_;
   unsigned grid_vao_ = 0, grid_buffer_ = 0;
   unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
   glm::ivec2 target_size_{0, 0};
   int samples_ = 0;
   bool profile_passes_ = false;
 
-  std::vector<SolidInstance> bones_, joints_;
+  std::vector<SolidInstance> bones_, joints_, trail_;
   std::vector<SolidOwner> bone_owners_, joint_owners_;
   RenderStats stats_;
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 
 #include "viewer/picking.h"
@@ -79,7 +80,7 @@ bool parse_panels(std::string_view list, PanelSet& out, std::string& error) {
     pos = comma + 1;
     if (name.empty() || name == "none") continue;
     if (name == "all") {
-      out = PanelSet{true, true, true, true, true};
+      out = PanelSet{true, true, true, true, true, true, true, true};
     } else if (name == "connection") {
       out.connection = true;
     } else if (name == "settings") {
@@ -90,9 +91,16 @@ bool parse_panels(std::string_view list, PanelSet& out, std::string& error) {
       out.status = true;
     } else if (name == "help") {
       out.help = true;
+    } else if (name == "timeline") {
+      out.timeline = true;
+    } else if (name == "curves") {
+      out.curves = true;
+    } else if (name == "menu") {
+      out.menu = true;
     } else {
       error = "unknown panel '" + std::string(name) +
-              "' (expected connection, settings, bones, status, help, all or none)";
+              "' (expected connection, settings, bones, status, help, timeline, curves, menu, "
+              "all or none)";
       return false;
     }
   }
@@ -116,7 +124,9 @@ bool Viewer::init(std::string& error) {
   imgui_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(imgui_);  // CreateContext only does that for the first context
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // window layout is not persisted: the command line decides
+  // Window layout persists only where the app says (window mode); a screenshot's layout
+  // comes from the command line alone.
+  io.IniFilename = settings_.imgui_ini.empty() ? nullptr : settings_.imgui_ini.c_str();
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 3.0f;
@@ -234,7 +244,10 @@ void Viewer::update_view_rect() {
   float w = static_cast<float>(display.x), h = static_cast<float>(display.y);
   if (settings_.panels.bones) w -= bone_table_width(w) + 16.0f;
   if (settings_.panels.status) h -= status_line_height();
-  view_rect_ = glm::vec4(0.0f, 0.0f, std::max(w, 16.0f), std::max(h, 16.0f));
+  if (settings_.panels.timeline) h -= timeline_height();
+  const float top = menu_height();
+  h -= top;
+  view_rect_ = glm::vec4(0.0f, top, std::max(w, 16.0f), std::max(h, 16.0f));
 }
 
 glm::mat4 Viewer::view_projection() const {
@@ -296,7 +309,7 @@ void Viewer::handle_input(Scene& scene) {
   if (pressed(GLFW_KEY_5) || pressed(GLFW_KEY_R))
     apply_camera_preset(CameraPreset::RightHand, scene);
   if (pressed(GLFW_KEY_H)) settings_.follow_hips = !settings_.follow_hips;
-  if (pressed(GLFW_KEY_O))
+  if (pressed(GLFW_KEY_N))
     settings_.overlay = static_cast<OverlayMode>((static_cast<int>(settings_.overlay) + 1) % 4);
   if (pressed(GLFW_KEY_B)) settings_.panels.bones = !settings_.panels.bones;
   if (pressed(GLFW_KEY_C)) settings_.panels.connection = !settings_.panels.connection;
@@ -307,8 +320,27 @@ void Viewer::handle_input(Scene& scene) {
   if (pressed(GLFW_KEY_SPACE)) requests_.toggle_pause = true;
   if (ImGui::IsKeyPressed(GLFW_KEY_RIGHT, true)) requests_.step_frames = 1;
   if (ImGui::IsKeyPressed(GLFW_KEY_LEFT, true)) requests_.step_frames = -1;
+  handle_playback_keys(scene);
   if (pressed(GLFW_KEY_ESCAPE)) scene.selected_joint = -1;
   if (pressed(GLFW_KEY_Q)) requests_.quit = true;
+}
+
+void Viewer::handle_playback_keys(const Scene& scene) {
+  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+  const ImGuiIO& io = ImGui::GetIO();
+  const PlaybackView& p = scene.playback;
+  if (p.frame_count > 0 && !io.KeyCtrl) {
+    if (pressed(GLFW_KEY_HOME)) requests_.seek_frame = static_cast<double>(p.in_frame);
+    if (pressed(GLFW_KEY_END)) requests_.seek_frame = static_cast<double>(p.out_frame);
+    if (pressed(GLFW_KEY_I)) requests_.range = {std::min(p.frame, p.out_frame), p.out_frame};
+    if (pressed(GLFW_KEY_O)) requests_.range = {p.in_frame, std::max(p.frame, p.in_frame)};
+  }
+  if (pressed(GLFW_KEY_F12)) {
+    char name[64];
+    std::snprintf(name, sizeof name, "mocap-viewer-%03d.png", ++screenshot_count_);
+    request_screenshot(name);
+  }
+  if (io.KeyCtrl && pressed(GLFW_KEY_O)) open_dialog_requested_ = true;
 }
 
 const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
@@ -323,6 +355,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   const auto t_new_frame = Clock::now();
+  for (std::string dropped; backend_.take_dropped_path(dropped);) requests_.open_path = dropped;
 
   update_view_rect();
   if (camera_pending_ && !scene.avatars.empty()) {
@@ -341,6 +374,10 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   if (settings_.panels.bones) draw_bone_table(scene);
   if (settings_.panels.status) draw_status_line(scene);
   if (settings_.panels.help) draw_help_panel();
+  if (settings_.panels.menu) draw_main_menu(scene);
+  if (settings_.panels.timeline) draw_timeline_panel(scene);
+  if (settings_.panels.curves) draw_curves_panel(scene);
+  draw_file_popups(scene);
   ImGui::Render();
   const auto t_ui = Clock::now();
 
@@ -361,6 +398,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
       static_cast<int>(view_rect_.z * sx), static_cast<int>(view_rect_.w * sy));
   renderer_.draw(camera_, fb, viewport, grid_centre);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!pending_screenshot_.empty()) capture_screenshot();  // before the swap: the back buffer
   const auto t_gl = Clock::now();
   backend_.present();
   const auto t_end = Clock::now();
@@ -373,6 +411,18 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   ++frame_number_;
   if (backend_.should_close()) requests_.quit = true;
   return requests_;
+}
+
+void Viewer::capture_screenshot() {
+  std::vector<unsigned char> rgba;
+  glm::ivec2 size;
+  read_pixels(rgba, size);
+  std::string error;
+  if (write_png(pending_screenshot_, rgba, size, error))
+    message_ = "wrote " + pending_screenshot_;
+  else
+    message_ = error;
+  pending_screenshot_.clear();
 }
 
 void Viewer::empty_frame() {

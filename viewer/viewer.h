@@ -13,6 +13,7 @@
 
 #include <imgui.h>
 
+#include "stream/angle_history.h"
 #include "viewer/render_backend.h"
 #include "viewer/scene.h"
 #include "viewer/scene_renderer.h"
@@ -62,6 +63,10 @@ class Viewer {
   std::optional<SolidOwner> pick_at(glm::vec2 display_point) const;
   // Selects a joint and scrolls the bone table to it.
   void select(Scene& scene, int avatar, int joint);
+  // Writes the next frame (as shown, panels included) to a PNG through write_png, before it
+  // is presented (File > Export > Screenshot, F12). The outcome is in last_message().
+  void request_screenshot(std::string path) { pending_screenshot_ = std::move(path); }
+  const std::string& last_message() const { return message_; }
 
  private:
   void handle_input(Scene& scene);
@@ -70,6 +75,17 @@ class Viewer {
   void draw_bone_table(Scene& scene);
   void draw_status_line(const Scene& scene);
   void draw_help_panel();
+  // Workflow panels (viewer/panel_*.cpp).
+  void draw_main_menu(const Scene& scene);
+  void draw_file_popups(const Scene& scene);
+  void draw_timeline_panel(const Scene& scene);
+  void draw_curves_panel(const Scene& scene);
+  void refresh_browser();
+  float menu_height() const;
+  float timeline_height() const;
+  float top_margin() const { return menu_height() + 8.0f; }
+  void handle_playback_keys(const Scene& scene);
+  void capture_screenshot();
   void draw_labels(const Scene& scene, const glm::mat4& view_proj);
   void frame_hand(const Scene& scene, Side side);
   void update_follow(const Scene& scene);
@@ -118,7 +134,34 @@ class Viewer {
   };
   std::vector<LabelItem> label_items_;
   std::vector<ImVec4> placed_rects_;  // x0, y0, x1, y1
+
+  // File menu: Open dialog (path field + a small browser), export paths, messages.
+  char open_buffer_[1024] = "";
+  std::string browse_dir_;
+  std::vector<std::pair<std::string, bool>> browse_entries_;  // name, is a directory
+  std::string browse_error_;
+  bool open_dialog_requested_ = false, export_dialog_requested_ = false;
+  int export_kind_ = 0;  // 0: screenshot, 1: CSV
+  char screenshot_buffer_[1024] = "mocap-viewer.png";
+  char csv_buffer_[1024] = "angles.csv";
+  bool csv_whole_clip_ = true, csv_positions_ = false;
+  int shown_error_serial_ = 0;
+  std::string pending_screenshot_;
+  std::string message_;
+  int screenshot_count_ = 0;
+  // Curves panel: the selected bone over the clip, extracted when the selection changes.
+  std::optional<ClipCurves> clip_curves_;
+  const Clip* curves_clip_ = nullptr;
+  std::size_t curves_frames_ = 0;
+  int curves_joint_ = -1;
+  // Timeline: in/out edit fields.
+  int in_edit_ = 0, out_edit_ = 0;
 };
+
+// The panels' window flags: saved in imgui.ini only when the settings name one (window mode).
+inline ImGuiWindowFlags panel_window_flags(const ViewerSettings& settings) {
+  return settings.imgui_ini.empty() ? ImGuiWindowFlags_NoSavedSettings : ImGuiWindowFlags_None;
+}
 
 // Writes RGBA rows (top row first) as a PNG. False and `error` on failure.
 bool write_png(const std::filesystem::path& path, const std::vector<unsigned char>& rgba,

@@ -18,8 +18,10 @@ enum class Units : std::uint8_t { Centimetres, Metres };
 
 struct PanelSet {
   bool connection = false, settings = false, bones = false, status = false, help = false;
+  bool timeline = false, curves = false, menu = false;  // menu: the main menu bar (File)
 };
-// "connection,settings,bones,status,help", "all" or "none"; false on an unknown name.
+// "connection,settings,bones,status,help,timeline,curves,menu", "all" or "none"; false on an
+// unknown name.
 bool parse_panels(std::string_view list, PanelSet& out, std::string& error);
 
 struct ViewerSettings {
@@ -34,6 +36,10 @@ struct ViewerSettings {
   int msaa_samples = 4;  // multisampling of the 3D view (0: off)
   // Screenshots: fixed frame time and no measured timings, so the image is reproducible.
   bool deterministic = false;
+  // Window layout file for ImGui (imgui.ini); empty: layout not persisted (screenshots).
+  std::string imgui_ini;
+  std::vector<std::string> recent_files;  // File > Recent, most recent first
+  double curves_seconds = 10.0;           // live curves: how far back the plot reaches
 };
 
 struct ConnectionView {
@@ -68,6 +74,23 @@ struct UiRequests {
   std::string record_path;
   bool toggle_pause = false;
   int step_frames = 0;  // -1 / +1 from the arrow keys
+  // File playback (timeline panel, keys).
+  std::optional<double> seek_frame;  // scrubber, Home / End (a frame position)
+  std::optional<double> speed;
+  std::optional<bool> loop, root_in_place;
+  std::optional<InterpolationMode> interpolation;
+  std::optional<std::pair<std::size_t, std::size_t>> range;  // in, out (inclusive)
+  // Files: File > Open / Recent, a file dropped on the window.
+  std::optional<std::string> open_path;
+  bool cancel_load = false;
+  struct CsvExport {
+    std::string path;
+    bool whole_clip = false;  // else the current frame
+    bool positions = false;   // else the angle table
+  };
+  std::optional<CsvExport> export_csv;
+  std::optional<int> trail_joint;  // joint of the selected avatar, -1: off
+  std::optional<double> trail_seconds;
   bool quit = false;
   void clear() { *this = UiRequests{}; }
 };
