@@ -52,8 +52,14 @@ void PlaybackSource::update_avatar(viewer::Avatar& avatar) {
   if (!has_clip_ || clip_.frame_count == 0) return;
   const std::span<const float> a = clip_.frame(clock_.frame());
   const std::span<const float> b = clip_.frame(clock_.next_frame());
-  interpolate_frame(clip_.skeleton, a, b, static_cast<float>(clock_.fraction()), interpolation,
-                    scratch_);
+  const double t = clock_.fraction();
+  if (t == 0.0) {
+    // On a frame (paused, stepped, scrubbed): its values exactly as in the file, not a
+    // slerp's round trip through quaternions.
+    std::copy(a.begin(), a.end(), scratch_.begin());
+  } else {
+    interpolate_frame(clip_.skeleton, a, b, static_cast<float>(t), interpolation, scratch_);
+  }
   if (root_in_place) make_root_in_place(clip_.skeleton, scratch_);
   avatar.set_values(scratch_);
 }

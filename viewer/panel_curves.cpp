@@ -78,6 +78,22 @@ void Viewer::draw_curves_panel(const Scene& scene) {
     ImGui::TextUnformatted(channel_name(channels[static_cast<std::size_t>(k)]));
     ImGui::PopStyleColor();
   }
+  // The trail behind this bone, and its length.
+  bool trail_here = scene.trail.joint == joint && scene.trail.avatar == scene.selected_avatar;
+  if (ImGui::Checkbox("trail", &trail_here)) requests_.trail_joint = trail_here ? joint : -1;
+  ImGui::SameLine();
+  float trail_seconds = static_cast<float>(scene.trail.trail.length());
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::SliderFloat("##trail_s", &trail_seconds, 0.1f, 10.0f, "%.1f s",
+                         ImGuiSliderFlags_Logarithmic))
+    requests_.trail_seconds = trail_seconds;
+  if (!playback) {
+    ImGui::SameLine(0, 16);
+    float window = static_cast<float>(settings_.curves_seconds);
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::SliderFloat("window", &window, 1.0f, 10.0f, "%.0f s"))
+      settings_.curves_seconds = window;
+  }
   if (count == 0) {
     ImGui::TextDisabled("this joint has no rotation channels");
     ImGui::End();

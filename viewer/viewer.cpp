@@ -373,10 +373,10 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   if (settings_.panels.settings) draw_settings_panel(scene);
   if (settings_.panels.bones) draw_bone_table(scene);
   if (settings_.panels.status) draw_status_line(scene);
-  if (settings_.panels.help) draw_help_panel();
   if (settings_.panels.menu) draw_main_menu(scene);
   if (settings_.panels.timeline) draw_timeline_panel(scene);
   if (settings_.panels.curves) draw_curves_panel(scene);
+  if (settings_.panels.help) draw_help_panel();  // after the panels: on top of them
   draw_file_popups(scene);
   ImGui::Render();
   const auto t_ui = Clock::now();
