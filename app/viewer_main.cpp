@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     return cli.exit(e);
   }
   for (const CLI::Option* opt : cli.get_options())
-    if (opt->count() > 0 && !opt->get_lnames().empty()) o.given.push_back(opt->get_lnames()[0]);
+    if (opt->count() > 0)
+      for (const std::string& name : opt->get_lnames()) o.given.push_back(name);
   if (cli.count("--connect") && o.connect.empty()) o.connect = "127.0.0.1:7001";
 
   if (o.info) return mocap::app::run_info(o);

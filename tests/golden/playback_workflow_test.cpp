@@ -472,3 +472,29 @@ TEST_CASE("golden: shared boxing clip with the timeline and curves") {
          "--trail RightHand '" +
              (mocap::test::shared_data_dir() / "bvh" / "pn-354-boxing-176f.bvh").string() + "'");
 }
+
+TEST_CASE("window session: settings.ini read at start, the command line wins, saved on exit") {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+    MESSAGE("SKIPPED: xvfb-run is not installed");
+    return;
+  }
+  const fs::path dir = output_dir() / "window_session";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path ini = dir / "settings.ini";
+  std::ofstream(ini) << "playback_speed = 0.5\nloop = true\noverlay = name\nunits = m\n";
+  const int code = run_viewer(
+      "--config '" + ini.string() + "' --duration 1 --size 320x180 --speed 2 --no-loop '" +
+          demo_path().string() + "'",
+      "window_session", "timeout 60 xvfb-run -a -s '-screen 0 640x480x24' ");
+  REQUIRE(code == 0);
+  const SettingsLoad saved = load_settings(ini);
+  CHECK(saved.warnings.empty());
+  CHECK(saved.settings.playback_speed == 2.0);  // given: wins, and is what the session ended with
+  CHECK_FALSE(saved.settings.loop);
+  CHECK(saved.settings.overlay == "name");  // not given: from the file, kept
+  CHECK(saved.settings.units == "m");
+  REQUIRE_FALSE(saved.settings.recent_files.empty());
+  CHECK(saved.settings.recent_files[0] == fs::absolute(demo_path()).string());
+  CHECK(fs::exists(dir / "imgui.ini"));  // the window layout, next to the settings
+}
