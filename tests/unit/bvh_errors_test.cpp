@@ -102,6 +102,8 @@ std::vector<Case> cases() {
        "expected HIERARCHY, found 'HIERARCH'"},
       {"binary junk", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11), 1, 1,
        "expected HIERARCHY, found '\\x89PNG'"},
+      {"UTF-16", std::string("\xFF\xFEH\0I\0", 6), 1, 1,
+       "the file is UTF-16 text; a BVH file is ASCII (or UTF-8)"},
       {"only HIERARCHY", "HIERARCHY\n", 2, 1, "unexpected end of file: expected ROOT"},
       {"no ROOT", "HIERARCHY\nMOTION\nFrames: 0\nFrame Time: 1\n", 2, 1,
        "HIERARCHY has no ROOT before MOTION"},
@@ -300,6 +302,14 @@ TEST_CASE("syntax variants real writers produce") {
     }
     const std::string none = build({replace(17, "Frames: 0"), erase(19), erase(20)});
     CHECK(read_bvh(none).frame_count == 0);
+  }
+  SUBCASE("a named End Site, a brace on its line") {
+    const Clip a = read_bvh(build({replace(10, "\t\tEnd Site Chest_end")}));
+    const Clip b = read_bvh(build({replace(10, "\t\tEnd Site {"), erase(11)}));
+    CHECK(a.skeleton.end_sites.size() == 1);
+    CHECK(b.skeleton.end_sites[0].offset.y == 5.0f);
+    CHECK_THROWS_WITH_AS(read_bvh(build({erase(11)}), "x.bvh"),
+                         "x.bvh:11:4: expected '{' after End Site, found 'OFFSET'", BvhError);
   }
   SUBCASE("a UTF-8 byte order mark") {
     CHECK(read_bvh("\xEF\xBB\xBF" + build({})).frame_count == 2);
