@@ -3,23 +3,24 @@ file(GLOB MOCAP_VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_executable(mocap-viewer ${MOCAP_VIEWER_APP_SOURCES})
 target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_warnings)
 target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
+# The demo sender (demo_*.cpp), shared with the tests; needs no viewer (headless --record).
+file(GLOB MOCAP_APP_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demo_*.cpp)
+add_library(mocap_app_demo STATIC ${MOCAP_APP_DEMO_SOURCES})
+target_include_directories(mocap_app_demo PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mocap_app_demo PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
+target_link_libraries(mocap-viewer PRIVATE mocap_app_demo)
 if(MOCAP_BUILD_VIEWER)
-  target_link_libraries(mocap-viewer PRIVATE mocap_viewer)
+  # The window session's logic (playback, background opens, settings) and the live wiring
+  # (live_*.cpp), shared with the tests.
+  file(GLOB MOCAP_APP_LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live_*.cpp)
+  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp ${MOCAP_APP_LIVE_SOURCES})
+  target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo Threads::Threads
+                        PRIVATE mocap_warnings)
+  target_compile_definitions(mocap_app PRIVATE MOCAP_HAVE_VIEWER=1)
+  target_link_libraries(mocap-viewer PRIVATE mocap_viewer mocap_app)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)
 endif()
-
-# App-level pieces shared by mocap-viewer and the in-process tests: the live wiring
-# (live_*.cpp, needs the viewer) and the demo sender (demo_*.cpp).
-file(GLOB MOCAP_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/demo_*.cpp)
-add_library(mocap_app STATIC ${MOCAP_APP_SOURCES})
-target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mocap_app PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
-if(MOCAP_BUILD_VIEWER)
-  target_link_libraries(mocap_app PUBLIC mocap_viewer)
-  target_compile_definitions(mocap_app PUBLIC MOCAP_HAVE_VIEWER=1)
-endif()
-target_link_libraries(mocap-viewer PRIVATE mocap_app)
 
 file(GLOB MOCAP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)
 if(MOCAP_SIM_SOURCES)

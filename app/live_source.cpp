@@ -219,6 +219,7 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
         scene.selected_avatar = 0;
         scene.frame_count = scene.frame_index = 0;
         scene.playing = false;
+        scene.clip = nullptr;  // no file behind the live avatars
         scene.source = source_text();
         live_scene_.reset();
       }

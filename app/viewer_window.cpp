@@ -1,6 +1,7 @@
 // mocap-viewer's run_viewer: the interactive window, or --headless --screenshot through
-// OSMesa. Maps the command line onto ViewerSettings, loads FILE (or the Neuron T-pose),
-// runs the frame loop and acts on the viewer's requests.
+// OSMesa. Maps settings.ini and the command line onto ViewerSettings, loads FILE (or the
+// Neuron T-pose), runs the frame loop (playback, background opens) and acts on the viewer's
+// requests; saves the settings when the window closes.
 #include "app/viewer_options.h"
 
 #ifndef MOCAP_HAVE_VIEWER
@@ -21,14 +22,13 @@ int run_viewer(const ViewerOptions&) {
 #include <string>
 
 #include "app/live_source.h"
+#include "app/playback_source.h"
+#include "app/session_settings.h"
+#include "stream/bvh_reader.h"
 #include "stream/neuron_skeleton.h"
+#include "stream/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
-
-#if __has_include("stream/bvh_reader.h")
-#include "stream/bvh_reader.h"
-#define MOCAP_HAVE_BVH_READER 1
-#endif
 
 namespace mocap::app {
 namespace {
@@ -61,7 +61,9 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
   const bool screenshot = !o.screenshot.empty();
   const std::string panels = !o.panels.empty() ? o.panels
                              : screenshot      ? std::string("none")
-                                               : std::string("connection,settings,bones,status");
+                                               : std::string(
+                                                     "connection,settings,bones,status,"
+                                                          "timeline,menu");
   if (!viewer::parse_panels(panels, s.panels, error)) {
     error = "--panels: " + error;
     return false;
@@ -91,47 +93,6 @@ int find_bone(const viewer::Avatar& av, const std::string& text) {
   return -1;
 }
 
-struct Playback {
-  bool have_clip = false;
-  Clip clip;
-  std::size_t frame = 0;
-  double accumulated = 0.0;
-};
-
-#ifdef MOCAP_HAVE_BVH_READER
-// The Connection panel's "Open take": plays the file just recorded (a recording cut short
-// is read as far as it goes).
-bool open_take(const std::string& path, viewer::Scene& scene, Playback& playback,
-               std::string& error) {
-  try {
-    BvhReadOptions options;
-    options.recover = true;
-    playback.clip = read_bvh_file(path, options);
-  } catch (const std::exception& e) {
-    error = e.what();
-    return false;
-  }
-  playback.have_clip = true;
-  playback.frame = 0;
-  playback.accumulated = 0.0;
-  scene.avatars.resize(1);
-  viewer::Avatar& avatar = scene.avatars[0];
-  avatar.offset = glm::vec3(0.0f);
-  avatar.colour = glm::vec3(0.82f, 0.82f, 0.80f);  // Avatar's default
-  avatar.health_checked = false;
-  avatar.name = std::filesystem::path(path).stem().string();
-  avatar.set_skeleton(playback.clip.skeleton);
-  if (playback.clip.frame_count > 0) avatar.set_values(playback.clip.frame(0));
-  scene.selected_avatar = 0;
-  scene.selected_joint = -1;
-  scene.source = "file " + std::filesystem::path(path).filename().string();
-  scene.frame_count = playback.clip.frame_count;
-  scene.frame_index = 0;
-  scene.playing = playback.clip.frame_count > 1;
-  return true;
-}
-#endif
-
 // The live source of this run: --connect / --demo connect at once; a window always has
 // one (its Connection panel connects on request); a plain screenshot has none.
 std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string& error) {
@@ -160,7 +121,15 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string
 
 }  // namespace
 
-int run_viewer(const ViewerOptions& o) {
+int run_viewer(const ViewerOptions& command_line) {
+  // settings.ini gives the defaults of a window session; the command line wins where given.
+  ViewerOptions o = command_line;
+  const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
+  Settings user;
+  if (settings_path) {
+    user = load_session_settings(*settings_path);
+    apply_settings_to_options(user, o);
+  }
   viewer::ViewerSettings settings;
   std::string error;
   if (!settings_from_options(o, settings, error)) {
@@ -173,53 +142,61 @@ int run_viewer(const ViewerOptions& o) {
                  "(or --connect/--demo with --record)\n");
     return 2;
   }
+  if (settings_path && !o.headless) {
+    // The window layout lives next to the settings file.
+    settings.imgui_ini =
+        (o.config.empty() ? imgui_ini_path()
+                          : std::filesystem::path(o.config).parent_path() / "imgui.ini")
+            .string();
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(settings.imgui_ini).parent_path(),
+                                        ec);
+  }
 
   viewer::Scene scene;
   scene.avatars.emplace_back();
   viewer::Avatar& avatar = scene.avatars.back();
-  Playback playback;
+  PlaybackSource playback;
   if (!o.file.empty()) {
-#ifdef MOCAP_HAVE_BVH_READER
+    Clip clip;
     try {
-      playback.clip = read_bvh_file(o.file, BvhReadOptions{});
+      clip = read_bvh_file(o.file, BvhReadOptions{});
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: %s\n", e.what());
       return 1;
     }
-    playback.have_clip = true;
-    if (o.frame < 0 || (playback.clip.frame_count > 0 &&
-                        static_cast<std::size_t>(o.frame) >= playback.clip.frame_count)) {
-      std::fprintf(stderr, "mocap-viewer: --frame %d: %s has %zu frames (0..%zu)\n", o.frame,
-                   o.file.c_str(), playback.clip.frame_count,
-                   playback.clip.frame_count ? playback.clip.frame_count - 1 : 0);
+    install_clip(scene, playback, std::move(clip), o.file);
+    if (!apply_start_options(playback, o, o.screenshot.empty(), error)) {
+      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
       return 2;
     }
-    playback.frame = static_cast<std::size_t>(o.frame);
-    avatar.name = std::filesystem::path(o.file).stem().string();
-    avatar.set_skeleton(playback.clip.skeleton);
-    if (playback.clip.frame_count > 0) avatar.set_values(playback.clip.frame(playback.frame));
-    scene.source = "file " + std::filesystem::path(o.file).filename().string();
-    scene.frame_count = playback.clip.frame_count;
-    scene.frame_index = playback.frame;
-    scene.playing = o.screenshot.empty() && playback.clip.frame_count > 1;
-#else
-    std::fprintf(stderr, "mocap-viewer: this build has no BVH reader yet; cannot open %s\n",
-                 o.file.c_str());
-    return 1;
-#endif
+    playback.update_avatar(scene.avatars[0]);
+    playback.describe(scene);
+    if (settings_path) add_recent_file(user, std::filesystem::absolute(o.file).string());
   } else {
     avatar.name = "T-pose";
     avatar.set_skeleton(
         neuron_skeleton(StreamLayout{settings.variant, false, false, settings.order}));
     scene.source = "T-pose (" + std::string(to_string(settings.variant)) + ", no data)";
   }
+  settings.recent_files = user.recent_files;
   if (!o.select.empty()) {
-    scene.selected_joint = find_bone(avatar, o.select);
+    scene.selected_joint = find_bone(scene.avatars[0], o.select);
     if (scene.selected_joint < 0) {
       std::fprintf(stderr, "mocap-viewer: --select %s: no such bone (name or stream index)\n",
                    o.select.c_str());
       return 2;
     }
+  }
+  scene.trail.trail.set_length(o.trail_seconds);
+  if (!o.trail.empty()) {
+    scene.trail.joint = find_bone(scene.avatars[0], o.trail);
+    if (scene.trail.joint < 0) {
+      std::fprintf(stderr, "mocap-viewer: --trail %s: no such joint (name or stream index)\n",
+                   o.trail.c_str());
+      return 2;
+    }
+    playback.prime_trail(scene);
   }
 
   std::unique_ptr<viewer::RenderBackend> backend;
@@ -251,13 +228,22 @@ int run_viewer(const ViewerOptions& o) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
   }
-  if (live && live->drives_scene()) playback.have_clip = false;
   if (live && !o.record.empty()) {  // --record OUT.bvh in a window: record from the start
     viewer::UiRequests record;
     record.record_start = true;
     record.record_path = o.record;
     live->handle(record, view.settings());
   }
+  apply_settings_to_connection(user, connection);
+
+  // One frame of file playback: the clock, avatar 0's pose, the timeline and the trail.
+  auto step_playback = [&](double dt) {
+    if (!playback.has_clip() || (live && live->drives_scene())) return;
+    playback.advance(dt);
+    playback.update_avatar(scene.avatars[0]);
+    playback.describe(scene);
+    scene.record_live_samples(playback.clock().time());
+  };
 
   if (!o.screenshot.empty()) {
     if (live) {
@@ -275,6 +261,7 @@ int run_viewer(const ViewerOptions& o) {
     // ImGui tables settle on their second frame: render three, then read the third.
     for (int i = 0; i < 3; ++i) {
       if (live) live->update(scene, view.settings(), connection);
+      if (i) step_playback(1.0 / 60.0);  // --play: the fixed clock moves it
       view.frame(scene, connection, 1.0f / 60.0f);
     }
     std::vector<unsigned char> rgba;
@@ -288,6 +275,7 @@ int run_viewer(const ViewerOptions& o) {
     return 0;
   }
 
+  BackgroundLoad loader;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last = start;
@@ -299,18 +287,36 @@ int run_viewer(const ViewerOptions& o) {
     if (o.duration > 0 && std::chrono::duration<double>(now - start).count() >= o.duration) break;
     const double dt = std::chrono::duration<double>(now - last).count();
     last = now;
-    if (playback.have_clip && scene.playing && playback.clip.frame_count > 1) {
-      const double frame_time = playback.clip.frame_time > 0 ? playback.clip.frame_time : 1.0 / 60;
-      playback.accumulated += dt;
-      while (playback.accumulated >= frame_time) {
-        playback.accumulated -= frame_time;
-        playback.frame = (playback.frame + 1) % playback.clip.frame_count;
+    // A file opening in the background: progress now, the clip when it is done.
+    scene.file.loading = loader.active();
+    scene.file.progress = static_cast<float>(loader.progress());
+    std::optional<Clip> loaded;
+    if (std::string load_error; loader.poll(loaded, load_error)) {
+      scene.file.loading = false;
+      const std::string path = loader.path().string();
+      if (loaded) {
+        for (const std::string& w : loaded->warnings)
+          std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), w.c_str());
+        install_clip(scene, playback, std::move(*loaded), path);
+        if (live) live->release_scene();  // the file now drives the scene
+        playback.clock().play();
+        add_recent_file(user, std::filesystem::absolute(path).string());
+        view.settings().recent_files = user.recent_files;
+        scene.file.message = "opened " + path;
+        if (scene.trail.joint >= 0) playback.prime_trail(scene);
+      } else if (load_error == "cancelled") {
+        scene.file.message = "cancelled opening " + path;
+      } else {
+        scene.file.error = load_error;
+        ++scene.file.error_serial;
+        std::fprintf(stderr, "mocap-viewer: %s\n", load_error.c_str());
       }
-      scene.avatars[0].set_values(playback.clip.frame(playback.frame));
-      scene.frame_index = playback.frame;
     }
+    step_playback(dt);
     if (live) {
-      live->update(scene, view.settings(), connection);
+      // New live frames: the curves and the trail follow them (at their receive time).
+      if (live->update(scene, view.settings(), connection) > 0)
+        scene.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
       // More avatars (or another arrangement): frame them all again.
       if (scene.avatars.size() != framed_avatars ||
           view.settings().avatars_side_by_side != framed_side_by_side) {
@@ -321,28 +327,32 @@ int run_viewer(const ViewerOptions& o) {
     }
     const viewer::UiRequests& req = view.frame(scene, connection, static_cast<float>(dt));
     if (req.quit) break;
-    if (live) {
-      live->handle(req, view.settings());
-      if (req.connect) playback.have_clip = false;  // live drives the scene again
+    if (live) live->handle(req, view.settings());
+    // "Open take" (the recording just stopped) opens like File > Open.
+    const std::optional<std::string>& open_path = req.open_take ? req.open_take : req.open_path;
+    if (playback.apply(req)) {
+      playback.update_avatar(scene.avatars[0]);
+      playback.describe(scene);
+      if (scene.trail.joint >= 0) playback.prime_trail(scene);
     }
-#ifdef MOCAP_HAVE_BVH_READER
-    if (req.open_take) {
-      if (open_take(*req.open_take, scene, playback, error)) {
-        if (live) live->release_scene();
-      } else {
-        std::fprintf(stderr, "mocap-viewer: cannot open the take: %s\n", error.c_str());
-      }
+    if (open_path) {
+      loader.start(*open_path);
+      scene.file.loading = true;
+      scene.file.loading_path = *open_path;
+      scene.file.progress = 0.0f;
     }
-#endif
-    if (req.toggle_pause && playback.have_clip) scene.playing = !scene.playing;
-    if (req.step_frames && playback.have_clip && playback.clip.frame_count > 0) {
-      scene.playing = false;
-      const std::size_t n = playback.clip.frame_count;
-      playback.frame = (playback.frame + n + static_cast<std::size_t>(req.step_frames + n)) % n;
-      scene.avatars[0].set_values(playback.clip.frame(playback.frame));
-      scene.frame_index = playback.frame;
+    if (req.cancel_load) loader.cancel();
+    if (req.export_csv) export_csv(scene, playback, *req.export_csv, scene.file.message);
+    if (req.trail_joint) {
+      scene.trail.avatar = scene.selected_avatar;
+      scene.trail.joint = *req.trail_joint;
+      playback.prime_trail(scene);
     }
-    if ((req.order || req.variant) && !playback.have_clip && !(live && live->drives_scene())) {
+    if (req.trail_seconds) scene.trail.trail.set_length(*req.trail_seconds);
+    if (req.host) connection.host = *req.host;
+    if (req.port) connection.port = *req.port;
+    if (req.udp) connection.udp = *req.udp;
+    if ((req.order || req.variant) && !playback.has_clip() && !(live && live->drives_scene())) {
       // The T-pose stands for the live layout: rebuild it with the new names / order.
       const auto& s = view.settings();
       scene.avatars[0].set_skeleton(
@@ -350,6 +360,11 @@ int run_viewer(const ViewerOptions& o) {
       scene.source = "T-pose (" + std::string(to_string(s.variant)) + ", no data)";
       scene.selected_joint = -1;
     }
+  }
+  if (settings_path) {
+    const Settings saved = settings_from_session(user, view.settings(), playback, connection);
+    if (std::string save_error; !save_settings(saved, *settings_path, &save_error))
+      std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
   }
   return 0;
 }
