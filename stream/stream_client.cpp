@@ -122,8 +122,9 @@ struct StreamClient::Impl final : FrameSink {
   std::uint64_t generation = 0;  // bumped on every (re)connect/disconnect: stale handlers
   double backoff_s = 0.25;
   std::int64_t rx_time_ns = 0;
-  Frame scratch;    // frames of avatars beyond kMaxAvatars
-  ClientStatus st;  // the master copy; published by copy
+  std::int64_t connected_ns = 0;  // steady clock of the last connect (stall detection)
+  Frame scratch;                  // frames of avatars beyond kMaxAvatars
+  ClientStatus st;                // the master copy; published by copy
 
   // Health of avatar 0.
   std::array<float, kArrivalHistory> arrivals{};
@@ -188,6 +189,9 @@ struct StreamClient::Impl final : FrameSink {
     st.decoder = decoder->stats();
     st.since_last_frame_s =
         st.last_frame_ns ? static_cast<double>(now - st.last_frame_ns) * 1e-9 : -1.0;
+    const std::int64_t quiet_since = std::max(st.last_frame_ns, connected_ns);
+    st.stalled = st.state == ConnectionState::Connected && quiet_since != 0 &&
+                 static_cast<double>(now - quiet_since) * 1e-9 > options.stall_threshold_s;
     RecorderStatus& r = st.recorder;
     r.recording = recorder.recording();
     r.waiting_for_layout = record.has_value() && !recorder.recording() && !record_failed;
@@ -322,6 +326,7 @@ struct StreamClient::Impl final : FrameSink {
     tcp_socket.set_option(tcp::no_delay(true), ignored);
     backoff_s = options.backoff_initial_s;
     ++st.connects;
+    connected_ns = steady_now_ns();
     set_state(ConnectionState::Connected, "connected to " + endpoint_text());
     read_tcp(gen);
   }
@@ -383,6 +388,7 @@ struct StreamClient::Impl final : FrameSink {
     }
     backoff_s = options.backoff_initial_s;
     ++st.connects;
+    connected_ns = steady_now_ns();
     st.port = udp_socket.local_endpoint(ec).port();  // the real one when asked for port 0
     set_state(ConnectionState::Connected, "listening on " + endpoint_text());
     read_udp(generation);

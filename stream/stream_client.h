@@ -90,6 +90,9 @@ struct ClientStatus {
 
   std::int64_t last_frame_ns = 0;    // steady clock of the last frame (0: none yet)
   double since_last_frame_s = -1.0;  // at publish time; -1: no frame yet
+  // Connected, but no frame for longer than Options::stall_threshold_s (since the last
+  // frame, or since the connection if none came yet): the sender went quiet.
+  bool stalled = false;
 
   RecorderStatus recorder{};
 
@@ -125,6 +128,7 @@ class StreamClient {
     double backoff_initial_s = 0.25;
     double backoff_max_s = 5.0;
     std::size_t read_buffer_bytes = 64 * 1024;
+    double stall_threshold_s = 1.0;  // ClientStatus::stalled after this long without a frame
   };
 
   StreamClient();

@@ -33,6 +33,7 @@ if(MOCAP_BUILD_TESTS)
 
   mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
+  mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary

@@ -25,15 +25,23 @@ using namespace mocap;
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kSlowdown = 5.0;  // sanitizers make every byte slower
+#define MOCAP_SANITIZED 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr double kSlowdown = 5.0;
-#else
-constexpr double kSlowdown = 1.0;
+#define MOCAP_SANITIZED 1
 #endif
+#endif
+#ifdef MOCAP_SANITIZED
+constexpr double kSlowdown = 5.0;  // sanitizers make every byte slower
+// The sanitizer's own memory (shadow, redzones, the freed-memory quarantine, its
+// allocator's chunk reservations) lands in VmHWM too: the peak-memory bound is widened by
+// this factor plus a fixed allowance; the error and time checks stay as they are.
+constexpr long kMemoryScale = 4;
+constexpr long kMemoryAllowanceKb = 64 * 1024;
 #else
 constexpr double kSlowdown = 1.0;
+constexpr long kMemoryScale = 1;
+constexpr long kMemoryAllowanceKb = 0;
 #endif
 
 long status_kb(const char* key) {
@@ -134,7 +142,7 @@ Outcome check_rejected(const std::filesystem::path& path, double max_seconds, lo
       R"(:[1-9][0-9]*:[1-9][0-9]*: \S.*)");
   CHECK(std::regex_match(o.what, where));
   CHECK(o.seconds < max_seconds * kSlowdown);
-  CHECK(o.peak_growth_kb <= max_growth_kb);
+  CHECK(o.peak_growth_kb <= max_growth_kb * kMemoryScale + kMemoryAllowanceKb);
   return o;
 }
 
