@@ -98,6 +98,7 @@ int run_headless_record(const ViewerOptions& o) {
   ConnectionState last_state = ConnectionState::Idle;
   std::string last_reason;
   std::string last_record_error;
+  bool last_stalled = false;
   while (!g_interrupted && (o.duration <= 0.0 || std::chrono::steady_clock::now() < deadline)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const ClientStatus& s = client.status();
@@ -106,6 +107,14 @@ int run_headless_record(const ViewerOptions& o) {
       last_reason = s.reason.data();
       std::fprintf(stderr, "mocap-viewer: %s: %s\n", std::string(to_string(s.state)).c_str(),
                    s.reason.data());
+    }
+    if (s.stalled != last_stalled) {  // connected, but the sender went quiet (or resumed)
+      last_stalled = s.stalled;
+      if (s.stalled)
+        std::fprintf(stderr, "mocap-viewer: stalled: no data for %.1f s\n",
+                     s.since_last_frame_s > 0 ? s.since_last_frame_s : 1.0);
+      else
+        std::fprintf(stderr, "mocap-viewer: data again\n");
     }
     if (last_record_error != s.recorder.error.data()) {
       last_record_error = s.recorder.error.data();

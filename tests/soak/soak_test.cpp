@@ -211,4 +211,5 @@ TEST_CASE("1000 Hz for MOCAP_SOAK_SECONDS: no frame lost, no error, flat memory"
   CHECK(std::string(st.recorder.error.data()).empty());
   CHECK(consumer_frames.load() > static_cast<std::uint64_t>(seconds * 30));
   CHECK(growth_kb < 1024);
+  std::filesystem::remove(path);  // 3 MB a second of stream
 }
