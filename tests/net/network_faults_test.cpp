@@ -149,7 +149,7 @@ std::string reason(const ClientStatus& s) {
 
 }  // namespace
 
-TEST_CASE("cut: the sender goes away mid-stream; retries back off and say why; it comes back") {
+TEST_CASE("cut: the sender goes away mid-stream, retries back off and say why, it comes back") {
   const Clip clip = make_synthetic_clip(180, 100, 1.0 / 120.0);
   ServerOptions so;
   so.port = 0;
@@ -279,7 +279,7 @@ TEST_CASE("cut mid-frame (text): Truncated counted once, every whole frame recor
   }
 }
 
-TEST_CASE("stall: no bytes for MOCAP_STALL_SECONDS (default 30); stalled shown, nothing lost") {
+TEST_CASE("stall: no bytes for MOCAP_STALL_SECONDS (default 30), stalled shown, nothing lost") {
   const double stall_s = env_seconds("MOCAP_STALL_SECONDS", 30.0);
   constexpr std::uint32_t kBefore = 200, kAfter = 200;
   const Skeleton skeleton = make_synthetic_clip(354, 1, 0.01).skeleton;
@@ -376,7 +376,7 @@ TEST_CASE("stall: a sender that connects and never sends a byte shows stalled to
   CHECK(s.total_frames == 0);
 }
 
-TEST_CASE("flood: a sender as fast as it can; the render loop keeps 60 Hz, memory bounded") {
+TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memory bounded") {
   const double flood_s = env_seconds("MOCAP_FLOOD_SECONDS", 5.0);
   const Clip clip = make_synthetic_clip(180, 600, 1.0 / 120.0);
   ServerOptions so;
