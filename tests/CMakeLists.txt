@@ -23,6 +23,14 @@ if(MOCAP_BUILD_TESTS)
     if(NOT sources)
       return()
     endif()
+    # CTest splits a discovered test's name at ';' and the pieces then match no test, which
+    # passes while running nothing: refuse such names outright.
+    foreach(src ${sources})
+      file(STRINGS ${src} bad REGEX "TEST_CASE\\(\"[^\"]*;")
+      if(bad)
+        message(FATAL_ERROR "${src}: a TEST_CASE name contains ';' (CTest would run nothing): ${bad}")
+      endif()
+    endforeach()
     add_executable(${name} ${sources} doctest_main.cpp)
     target_link_libraries(${name} PRIVATE mocap_stream mocap_test_support doctest::doctest
                                           mocap_warnings ${ARGN})

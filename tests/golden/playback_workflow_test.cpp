@@ -153,7 +153,7 @@ TEST_CASE("PlaybackSource: start options, clock, requests and interpolation on a
   CHECK_FALSE(l.scene.playback.playing);
 }
 
-TEST_CASE("start options: bad --range, --frame and --time are errors; --time seeks") {
+TEST_CASE("start options: bad --range, --frame and --time are errors - --time seeks") {
   Loaded l;
   app::ViewerOptions o;
   std::string error;

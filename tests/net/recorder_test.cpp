@@ -203,7 +203,7 @@ TEST_CASE("recording a count with no header is refused with a reason") {
   CHECK(back.skeleton.values_per_frame == 100);
 }
 
-TEST_CASE("recording to a full disk or a missing folder fails with a reason; the stream goes on") {
+TEST_CASE("recording to a full disk or a missing folder fails with a reason - the stream goes on") {
   const Clip clip = make_synthetic_clip(180, 20, 1.0 / 120.0);
   ServerOptions so;
   so.port = 0;

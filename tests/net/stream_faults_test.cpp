@@ -89,7 +89,7 @@ TEST_CASE("sender killed mid-frame: Truncated counted, nothing before it lost, r
   CHECK(st.missing_frames == 0);  // the index restarts with the new sender
 }
 
-TEST_CASE("garbage between frames is counted and skipped; the frames around it arrive") {
+TEST_CASE("garbage between frames is counted and skipped - the frames around it arrive") {
   std::string text;
   const auto good = [](float seed) {
     const auto b = encoded(frame_values(180, seed), WireFormat::Text);
@@ -146,7 +146,7 @@ TEST_CASE("an endless line is cut at the bound, counted, and the next frame deco
   CHECK(s.decoder.errors[static_cast<std::size_t>(DecodeError::LineTooLong)] >= 1);
 }
 
-TEST_CASE("a frame with a wrong value count is counted; the stream goes on") {
+TEST_CASE("a frame with a wrong value count is counted - the stream goes on") {
   FrameCollector tap;
   RawServer server([&](asio::ip::tcp::socket& s, int) {
     write_bytes(s, encoded(frame_values(180, 1.0f), WireFormat::Text));
@@ -170,7 +170,7 @@ TEST_CASE("a frame with a wrong value count is counted; the stream goes on") {
         2);
 }
 
-TEST_CASE("skipped binary frame indices count as missing; frames beyond 8 avatars are dropped") {
+TEST_CASE("skipped binary frame indices count as missing - frames beyond 8 avatars are dropped") {
   FrameCollector tap;
   RawServer server([&](asio::ip::tcp::socket& s, int) {
     for (std::uint32_t i : {0u, 1u, 2u, 5u, 6u, 10u})

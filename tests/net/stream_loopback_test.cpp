@@ -117,7 +117,7 @@ TEST_CASE("paced at 240 Hz: the rate, the inter-arrival history and no late or m
   CHECK(s.frames_per_s >= 0.0);
 }
 
-TEST_CASE("several clients at once each get every frame; several avatars are told apart") {
+TEST_CASE("several clients at once each get every frame - several avatars are told apart") {
   const Clip clip = make_synthetic_clip(354, 300, 1.0 / 120.0);
   ServerOptions so;
   so.port = 0;
@@ -170,7 +170,7 @@ TEST_CASE("several clients at once each get every frame; several avatars are tol
         }) >= 2);
 }
 
-TEST_CASE("connect() switches to another sender at run time; disconnect() goes idle") {
+TEST_CASE("connect() switches to another sender at run time - disconnect() goes idle") {
   const Clip clip = make_synthetic_clip(180, 50, 1.0 / 120.0);
   ServerOptions so;
   so.port = 0;

@@ -29,7 +29,7 @@ TEST_CASE("the ring keeps the last seconds, oldest first, within its capacity") 
   CHECK(r[1] == 299.0f);
 }
 
-TEST_CASE("unwrap keeps a curve continuous through 180; time going back restarts") {
+TEST_CASE("unwrap keeps a curve continuous through 180 - time going back restarts") {
   AngleHistory h(64, 10.0);
   h.push(0.0, {170, 0, 0});
   h.push(0.1, {179, 0, 0});

@@ -368,7 +368,7 @@ TEST_CASE("a current header with an empty name is not mistaken for an old one") 
   CHECK(sink.frames[0].frame_index == 12345);
 }
 
-TEST_CASE("reset forgets a partial frame; the decoder goes on with the next connection") {
+TEST_CASE("reset forgets a partial frame - the decoder goes on with the next connection") {
   const auto v = motion_values(180, 19);
   const std::string good = text_frame(v);
   FrameDecoder decoder;
@@ -418,7 +418,7 @@ TEST_CASE("a long stream with every fault decodes the same in any chunking") {
   CHECK(total(whole) > 0);
 }
 
-TEST_CASE("an avatar named in UTF-8 is a frame; its name is kept") {
+TEST_CASE("an avatar named in UTF-8 is a frame - its name is kept") {
   const auto v = motion_values(180, 20);
   std::string line = text_frame(v);
   line.replace(line.find("Avatar00"), 8, "\xE6\xBC\x94\xE5\x91\x98_1");  // "演员_1"

@@ -44,7 +44,7 @@ TEST_CASE("matrix_to_euler round-trips euler_to_matrix for all six orders") {
   }
 }
 
-TEST_CASE("linear interpolation slerps each joint; a wrap from 179 to -179 stays short") {
+TEST_CASE("linear interpolation slerps each joint - a wrap from 179 to -179 stays short") {
   Skeleton s;
   s.add_joint("Root", -1, {0, 0, 0},
               {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Yrotation,
@@ -91,7 +91,7 @@ TEST_CASE("interpolated angles keep the file's winding beyond 180 degrees") {
   CHECK(std::abs(out[1]) < 1e-3f);
 }
 
-TEST_CASE("root in place zeroes the root's X and Z, keeps its height; the pose follows") {
+TEST_CASE("root in place zeroes the root's X and Z, keeps its height - the pose follows") {
   const Skeleton s = neuron_skeleton({NeuronVariant::AxisNeuron, true, false, EulerOrder::YXZ});
   std::vector<float> a(s.values_per_frame, 0.0f), b(s.values_per_frame, 0.0f);
   for (std::size_t j = 1; j < s.joints.size(); ++j)

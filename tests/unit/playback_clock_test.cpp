@@ -34,7 +34,7 @@ TEST_CASE("advance moves by real time times speed, and speed is clamped") {
   CHECK(clock.time() == doctest::Approx(before));
 }
 
-TEST_CASE("looping wraps around after holding the last frame; not looping stops there") {
+TEST_CASE("looping wraps around after holding the last frame - not looping stops there") {
   PlaybackClock clock(10, 0.1);
   clock.set_loop(true);
   clock.play();
@@ -109,7 +109,7 @@ TEST_CASE("stepping pauses, moves whole frames, and clamps or wraps at the ends"
   CHECK(clock.frame() == 9);
 }
 
-TEST_CASE("seek_time lands exactly on frames; odd clips are safe") {
+TEST_CASE("seek_time lands exactly on frames - odd clips are safe") {
   PlaybackClock clock(1000, 1.0 / 60.0);
   for (std::size_t f : {0u, 1u, 7u, 59u, 60u, 333u, 999u}) {
     clock.seek_time(static_cast<double>(f) / 60.0);
