@@ -252,6 +252,7 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
 }
 
 void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
+  v.stalled = s.stalled;
   // Strings are assigned in place: once they have their size, a refresh allocates nothing.
   v.available = true;
   v.state = view_state(s.state);

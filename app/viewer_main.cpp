@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"all", "body", "hands"}));
   cli.add_option("--panels", o.panels,
                  "panels: comma list of connection,settings,bones,status,help,timeline,curves,"
-                 "menu, or all, none (default: none in a --screenshot; in a window all but "
-                 "help and curves)");
+                 "menu, or all, none (default: none in a --screenshot; in a window connection, "
+                 "settings, status, timeline, menu, and bones from 1600 px wide)");
   cli.add_option("--order", o.order, "rotation order of the live stream (default YXZ)")
       ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, CLI::ignore_case));
   cli.add_option("--variant", o.variant, "skeleton names of the live stream")

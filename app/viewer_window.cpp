@@ -57,13 +57,15 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
              : o.camera == "right-hand" ? CameraPreset::RightHand
                                         : CameraPreset::Front;
   s.follow_hips = o.camera == "follow";
-  // Default panels: none in a screenshot (a clean image), everything but help in a window.
+  // Default panels: none in a screenshot (a clean image); in a window, see below.
   const bool screenshot = !o.screenshot.empty();
+  // In a window narrower than 1600 px the bone table would leave the 3D view too little
+  // room beside the left column: it starts closed there (B, or View > Bones, opens it).
+  const std::string window_panels =
+      std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
   const std::string panels = !o.panels.empty() ? o.panels
                              : screenshot      ? std::string("none")
-                                               : std::string(
-                                                     "connection,settings,bones,status,"
-                                                          "timeline,menu");
+                                               : window_panels;
   if (!viewer::parse_panels(panels, s.panels, error)) {
     error = "--panels: " + error;
     return false;

@@ -19,7 +19,11 @@ void Viewer::draw_live_state(const ConnectionView& c) {
     ImGui::TextDisabled("no frame yet");
   } else {
     // A stream that stalls shows at once: the age of the last frame turns orange.
-    const bool stale = c.since_last_frame_s > 0.5;
+    const bool stale = c.stalled || c.since_last_frame_s > 0.5;
+    if (c.stalled) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.3f, 1), "STALLED: connected, no data");
+      ImGui::SameLine();
+    }
     ImGui::TextColored(stale ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
                        "last frame %.2f s ago", c.since_last_frame_s);
   }

@@ -79,7 +79,7 @@ ChannelSlots slots_of(const Joint& joint) {
 void Viewer::draw_connection_panel(const ConnectionView& c) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8, top_margin()), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(side_panel_width(display.x), 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Connection", &settings_.panels.connection, panel_window_flags(settings_))) {
     ImGui::End();
     return;
@@ -163,7 +163,7 @@ void Viewer::draw_settings_panel(Scene& scene) {
   const float bottom = display.y - 8.0f - (settings_.panels.status ? status_line_height() : 0.0f) -
                        (settings_.panels.timeline ? timeline_height() : 0.0f);
   ImGui::SetNextWindowPos(ImVec2(8, bottom), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
-  ImGui::SetNextWindowSize(ImVec2(std::min(370.0f, display.x * 0.45f), 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(side_panel_width(display.x), 0), ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Settings", &settings_.panels.settings, panel_window_flags(settings_))) {
     ImGui::End();
     return;

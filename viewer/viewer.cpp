@@ -221,8 +221,7 @@ void Viewer::frame_hand(const Scene& scene, Side side) {
       for (int k = 0; k <= 8; ++k) {
         const glm::vec3 to = glm::mix(a, b, static_cast<float>(k) / 8.0f) - eye;
         const float depth = glm::dot(to, -d);
-        if (depth > 0.0f && depth < distance - 0.3f * radius &&
-            depth > cone * glm::length(to))
+        if (depth > 0.0f && depth < distance - 0.3f * radius && depth > cone * glm::length(to))
           ++count;
       }
     }
@@ -286,12 +285,22 @@ void Viewer::update_view_rect() {
   // what is left, so neither hides the skeleton. Other panels float over the view.
   const glm::ivec2 display = backend_.display_size();
   float w = static_cast<float>(display.x), h = static_cast<float>(display.y);
+  // The Connection and Settings panels stand in a column on the left: the view starts
+  // right of it (a floating panel over the skeleton hides what the operator came to see).
+  // When the bone table is open too and the window is narrow, a column would leave the
+  // view a sliver: then the left panels float over it instead.
+  const float display_w = w;
   if (settings_.panels.bones) w -= bone_table_width(w) + 16.0f;
+  float left = settings_.panels.connection || settings_.panels.settings
+                   ? side_panel_width(display_w) + 16.0f
+                   : 0.0f;
+  if (w - left < 0.4f * display_w) left = 0.0f;
+  w -= left;
   if (settings_.panels.status) h -= status_line_height();
   if (settings_.panels.timeline) h -= timeline_height();
   const float top = menu_height();
   h -= top;
-  view_rect_ = glm::vec4(0.0f, top, std::max(w, 16.0f), std::max(h, 16.0f));
+  view_rect_ = glm::vec4(left, top, std::max(w, 16.0f), std::max(h, 16.0f));
 }
 
 glm::mat4 Viewer::view_projection() const {

@@ -100,6 +100,9 @@ class Viewer {
   static float bone_table_width(float display_width) {
     return std::min(720.0f, display_width * 0.56f);
   }
+  static float side_panel_width(float display_width) {
+    return std::min(370.0f, display_width * 0.45f);
+  }
   static float status_line_height();
 
   RenderBackend& backend_;

@@ -65,6 +65,7 @@ struct ConnectionView {
   std::string reason;                // the client's words: "connection refused", ...
   double retry_in_s = -1.0;          // Retrying: seconds to the next attempt
   double since_last_frame_s = -1.0;  // -1: no frame yet
+  bool stalled = false;  // connected, but no frame for longer than the client's threshold
   std::uint64_t late_frames = 0, missing_frames = 0;
   double median_inter_arrival_ms = 0.0;
   std::vector<float> inter_arrival_ms;  // avatar 0's last frame intervals, oldest first
