@@ -5,7 +5,29 @@
 #include <filesystem>
 #include <string>
 
+// Built with AddressSanitizer or ThreadSanitizer: slower, and with more memory of its own.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define MOCAP_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define MOCAP_SANITIZED 1
+#endif
+#endif
+
 namespace mocap::test {
+
+#ifdef MOCAP_SANITIZED
+inline constexpr bool kSanitized = true;
+#else
+inline constexpr bool kSanitized = false;
+#endif
+
+// The prefix that runs a child program in a window under Xvfb. Mesa's GLX/DRI stack leaves
+// a few allocations at exit that LeakSanitizer cannot attribute (unsymbolised frames), so
+// leak checking is off for those child runs only; libLLVM's own new/free mismatch is not ours.
+inline constexpr const char* kXvfbRun =
+    "env ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:abort_on_error=1 "
+    "xvfb-run -a -s '-screen 0 640x480x24' ";
 
 inline std::filesystem::path shared_data_dir() { return MOCAP_SHARED_DATA_DIR; }
 inline std::filesystem::path source_dir() { return MOCAP_SOURCE_DIR; }

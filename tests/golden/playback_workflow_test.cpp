@@ -486,7 +486,7 @@ TEST_CASE("window session: settings.ini read at start, the command line wins, sa
   const int code = run_viewer(
       "--config '" + ini.string() + "' --duration 1 --size 320x180 --speed 2 --no-loop '" +
           demo_path().string() + "'",
-      "window_session", "timeout 60 xvfb-run -a -s '-screen 0 640x480x24' ");
+      "window_session", std::string("timeout 60 ") + mocap::test::kXvfbRun);
   REQUIRE(code == 0);
   const SettingsLoad saved = load_settings(ini);
   CHECK(saved.warnings.empty());

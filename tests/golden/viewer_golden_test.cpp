@@ -36,11 +36,8 @@ RunResult run_viewer(const std::string& args, const std::string& log_name,
   return r;
 }
 
-// The window tests run under Xvfb. Mesa's GLX/DRI stack leaves a few allocations at exit
-// that LeakSanitizer cannot attribute (unsymbolised frames), so leak checking is off for
-// those child runs only; the OSMesa runs keep it.
-constexpr const char* kXvfb =
-    "env ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 640x480x24' ";
+// The window tests run under Xvfb (leak checking off there only; the OSMesa runs keep it).
+constexpr const char* kXvfb = mocap::test::kXvfbRun;
 
 // Renders `name` with `args` and checks it against its baseline; returns the image.
 Image golden(const std::string& name, const std::string& args) {

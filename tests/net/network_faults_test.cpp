@@ -25,17 +25,7 @@ using namespace mocap::test;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr double kSlowdown = 4.0;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-constexpr double kSlowdown = 4.0;
-#else
-constexpr double kSlowdown = 1.0;
-#endif
-#else
-constexpr double kSlowdown = 1.0;
-#endif
+constexpr double kSlowdown = kSanitized ? 4.0 : 1.0;
 
 double env_seconds(const char* name, double fallback) {
   const char* v = std::getenv(name);
@@ -457,7 +447,8 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   CHECK(end.missing_frames == 0);  // TCP back-pressure: nothing lost on the way
   CHECK(end.recorder.frames_written == end.total_frames);  // the recorder kept every frame
   CHECK(std::string(end.recorder.error.data()).empty());
-  CHECK(rss_peak - rss_start < 16 * 1024);
+  // ASan's freed-memory quarantine and shadow grow with the traffic: a wider bound there.
+  CHECK(rss_peak - rss_start < (kSanitized ? 96 : 16) * 1024);
 
   client.stop_recording();
   REQUIRE(wait_status(

@@ -25,13 +25,6 @@ using namespace mocap;
 
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define MOCAP_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
-#define MOCAP_SANITIZED 1
-#endif
-#endif
 #ifdef MOCAP_SANITIZED
 constexpr double kSlowdown = 5.0;  // sanitizers make every byte slower
 // The sanitizer's own memory (shadow, redzones, the freed-memory quarantine, its
