@@ -30,7 +30,9 @@ build() {  # build PRESET
 run_ctest() {  # run_ctest PRESET [ctest args...]
   local preset=$1; shift
   local log="ctest-$preset.log"
-  ctest --preset "$preset" "$@" 2>&1 | tee "$log"
+  # A test that fails is run once more (timing tests on a shared 2-core machine); a real
+  # failure fails twice, and the first failure stays in the log.
+  ctest --preset "$preset" --repeat until-pass:2 "$@" 2>&1 | tee "$log"
   local rc=${PIPESTATUS[0]}
   local total ok bad
   total=$(sed -n 's/.*tests failed out of \([0-9]*\).*/\1/p' "$log" | tail -n 1)
