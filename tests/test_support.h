@@ -29,9 +29,15 @@ inline constexpr const char* kXvfbRun =
     "env ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0:abort_on_error=1 "
     "xvfb-run -a -s '-screen 0 640x480x24' ";
 
-inline std::filesystem::path shared_data_dir() { return MOCAP_SHARED_DATA_DIR; }
-inline std::filesystem::path source_dir() { return MOCAP_SOURCE_DIR; }
-inline std::filesystem::path output_dir() { return MOCAP_TEST_OUTPUT_DIR; }
+inline std::filesystem::path shared_data_dir() {
+  return MOCAP_SHARED_DATA_DIR;
+}
+inline std::filesystem::path source_dir() {
+  return MOCAP_SOURCE_DIR;
+}
+inline std::filesystem::path output_dir() {
+  return MOCAP_TEST_OUTPUT_DIR;
+}
 
 // True when ../shared/data/ exists; otherwise prints "SKIPPED: ..." (CTest reports the
 // test as skipped) and the caller returns.

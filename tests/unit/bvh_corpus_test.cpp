@@ -10,11 +10,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -133,16 +133,26 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
   return out;
 }
 
+// "<path>:<line>:<column>: <message>" with line and column from 1 and a message.
+bool names_file_line_column(const std::string& what, const std::string& path) {
+  if (what.compare(0, path.size(), path) != 0) return false;
+  std::size_t i = path.size();
+  for (int field = 0; field < 2; ++field) {
+    if (i >= what.size() || what[i] != ':') return false;
+    const std::size_t start = ++i;
+    while (i < what.size() && std::isdigit(static_cast<unsigned char>(what[i]))) ++i;
+    if (i == start || what[start] == '0') return false;
+  }
+  return what.compare(i, 2, ": ") == 0 && i + 2 < what.size() && what[i + 2] != ' ';
+}
+
 // The checks every bad file must pass; returns the outcome for the figures.
 Outcome check_rejected(const std::filesystem::path& path, double max_seconds, long max_growth_kb) {
   CAPTURE(path.string());
   const Outcome o = read_in_child(path, 20.0 * kSlowdown);
   CAPTURE(o.what);
   CHECK(o.kind == Outcome::BvhErrorThrown);
-  const std::regex where(
-      "^" + std::regex_replace(path.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
-      R"(:[1-9][0-9]*:[1-9][0-9]*: \S.*)");
-  CHECK(std::regex_match(o.what, where));
+  CHECK(names_file_line_column(o.what, path.string()));
   CHECK(o.seconds < max_seconds * kSlowdown);
   CHECK(o.peak_growth_kb <= max_growth_kb * kMemoryScale + kMemoryAllowanceKb);
   return o;
