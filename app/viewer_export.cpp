@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "app/command_clip.h"
 #include "app/viewer_options.h"
 #include "stream/bvh_reader.h"
 #include "stream/csv_export.h"
@@ -15,17 +16,8 @@ using Writer = void (*)(const Clip&, std::ostream&);
 
 int export_csv(const ViewerOptions& options, const std::string& out_path, const char* flag,
                Writer write) {
-  if (options.file.empty()) {
-    std::fprintf(stderr, "mocap-viewer: %s needs a FILE.bvh\n", flag);
-    return 2;
-  }
   Clip clip;
-  try {
-    clip = read_bvh_file(options.file);
-  } catch (const BvhError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  }
+  if (const int code = load_command_clip(options, flag, clip)) return code;
   std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
   if (!out) {
     std::fprintf(stderr, "%s: cannot open for writing\n", out_path.c_str());

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "app/command_clip.h"
 #include "app/viewer_options.h"
 #include "stream/bvh_reader.h"
 #include "stream/bvh_writer.h"
@@ -20,17 +21,8 @@ std::string number(double v) {
 }  // namespace
 
 int run_info(const ViewerOptions& options) {
-  if (options.file.empty()) {
-    std::fputs("mocap-viewer: --info needs a FILE.bvh\n", stderr);
-    return 2;
-  }
   Clip clip;
-  try {
-    clip = read_bvh_file(options.file);
-  } catch (const BvhError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 1;
-  }
+  if (const int code = load_command_clip(options, "--info", clip)) return code;
   const Skeleton& s = clip.skeleton;
   std::string orders;
   for (EulerOrder o : s.rotation_orders()) {
