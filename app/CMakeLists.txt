@@ -1,33 +1,38 @@
-# app/: the programs. mocap-viewer wires stream/ to viewer/; mocap-stream-sim is a sender.
-file(GLOB MOCAP_VIEWER_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/viewer_*.cpp)
-add_executable(mocap-viewer ${MOCAP_VIEWER_APP_SOURCES})
-target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_warnings)
-target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
-# The demo sender (demo_*.cpp), shared with the tests; needs no viewer (headless --record).
-file(GLOB MOCAP_APP_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demo_*.cpp)
-add_library(mocap_app_demo STATIC ${MOCAP_APP_DEMO_SOURCES})
+# app/: the programs and the wiring between stream/ and viewer/. Every file is listed by name.
+#   mocap-viewer          the viewer: command line, one-shot file commands, headless record,
+#                         the window session (when the viewer library is built)
+#   mocap-stream-sim      a sender emulator that speaks the wire as Axis Neuron does
+#   mocap-make-demo-clip  writes the procedural demo clip checked in as assets/demo.bvh
+
+# The viewer's persisted settings (settings.ini); no GL, so the unit tests use it too.
+add_library(mocap_app_settings STATIC settings.cpp)
+target_include_directories(mocap_app_settings PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mocap_app_settings PUBLIC mocap_model PRIVATE mocap_warnings)
+
+# The in-process demo sender, shared with the tests; needs no viewer (headless --record).
+add_library(mocap_app_demo STATIC demo_source.cpp)
 target_include_directories(mocap_app_demo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_app_demo PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
-target_link_libraries(mocap-viewer PRIVATE mocap_app_demo)
+
+add_executable(mocap-viewer viewer_main.cpp viewer_info.cpp viewer_export.cpp viewer_record.cpp
+                            viewer_window.cpp)
+target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_app_demo mocap_app_settings
+                                           mocap_warnings)
 if(MOCAP_BUILD_VIEWER)
-  # The window session's logic (playback, background opens, settings) and the live wiring
-  # (live_*.cpp), shared with the tests.
-  file(GLOB MOCAP_APP_LIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live_*.cpp)
-  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp ${MOCAP_APP_LIVE_SOURCES})
+  # The window session's logic (playback, background opens, settings) and the live wiring,
+  # shared with the tests.
+  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp live_source.cpp)
   target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo Threads::Threads
-                        PRIVATE mocap_warnings)
+  target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo mocap_app_settings
+                                         Threads::Threads PRIVATE mocap_warnings)
   target_compile_definitions(mocap_app PRIVATE MOCAP_HAVE_VIEWER=1)
   target_link_libraries(mocap-viewer PRIVATE mocap_viewer mocap_app)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)
 endif()
 
-file(GLOB MOCAP_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*.cpp)
-if(MOCAP_SIM_SOURCES)
-  add_executable(mocap-stream-sim ${MOCAP_SIM_SOURCES})
-  target_link_libraries(mocap-stream-sim PRIVATE mocap_stream mocap_warnings)
-endif()
+add_executable(mocap-stream-sim sim_main.cpp)
+target_link_libraries(mocap-stream-sim PRIVATE mocap_stream mocap_warnings)
 
-# Writes the procedural demo clip; its output is checked in as assets/demo.bvh.
 add_executable(mocap-make-demo-clip make_demo_clip.cpp)
 target_link_libraries(mocap-make-demo-clip PRIVATE mocap_stream mocap_warnings)

@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "app/viewer_options.h"
-#include "stream/bvh_reader.h"
+#include "stream/bvh/bvh_reader.h"
 
 namespace mocap::app {
 

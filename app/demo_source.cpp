@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "assets/embedded_assets.h"
-#include "stream/bvh_reader.h"
+#include "stream/bvh/bvh_reader.h"
 
 namespace mocap::app {
 

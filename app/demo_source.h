@@ -4,8 +4,8 @@
 #pragma once
 #include <memory>
 
-#include "stream/skeleton.h"
-#include "stream/stream_server.h"
+#include "stream/model/skeleton.h"
+#include "stream/net/stream_server.h"
 
 namespace mocap::app {
 

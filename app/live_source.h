@@ -10,11 +10,11 @@
 #include <optional>
 #include <string>
 
-#include "stream/frame.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/sensor_health.h"
-#include "stream/stream_client.h"
-#include "stream/stream_server.h"
+#include "stream/model/frame.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/analysis/sensor_health.h"
+#include "stream/net/stream_client.h"
+#include "stream/net/stream_server.h"
 #include "viewer/scene.h"
 #include "viewer/viewer_types.h"
 

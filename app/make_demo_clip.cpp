@@ -5,8 +5,8 @@
 #include <exception>
 #include <string>
 
-#include "stream/bvh_writer.h"
-#include "stream/demo_clip.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/model/demo_clip.h"
 
 int main(int argc, char** argv) {
   std::string out = "demo.bvh";

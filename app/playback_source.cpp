@@ -6,9 +6,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "stream/bvh_reader.h"
-#include "stream/csv_export.h"
-#include "stream/interpolation.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/csv_export.h"
+#include "stream/model/interpolation.h"
 
 namespace mocap::app {
 

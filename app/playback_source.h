@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "app/viewer_options.h"
-#include "stream/playback_clock.h"
-#include "stream/skeleton.h"
+#include "stream/model/playback_clock.h"
+#include "stream/model/skeleton.h"
 #include "viewer/scene.h"
 #include "viewer/viewer_types.h"
 

@@ -8,7 +8,7 @@
 
 #include "app/playback_source.h"
 #include "app/viewer_options.h"
-#include "stream/settings.h"
+#include "app/settings.h"
 #include "viewer/viewer_types.h"
 
 namespace mocap::app {

@@ -9,8 +9,8 @@
 #include <exception>
 #include <thread>
 
-#include "stream/bvh_reader.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/net/stream_server.h"
 
 namespace {
 std::atomic<bool> g_stop{false};

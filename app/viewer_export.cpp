@@ -6,8 +6,8 @@
 
 #include "app/command_clip.h"
 #include "app/viewer_options.h"
-#include "stream/bvh_reader.h"
-#include "stream/csv_export.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/csv_export.h"
 
 namespace mocap::app {
 namespace {

@@ -5,9 +5,9 @@
 
 #include "app/command_clip.h"
 #include "app/viewer_options.h"
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/model/neuron_skeleton.h"
 
 namespace mocap::app {
 namespace {

@@ -11,10 +11,10 @@
 
 #include "app/demo_source.h"
 #include "app/viewer_options.h"
-#include "stream/bvh_reader.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/stream_client.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/net/stream_client.h"
+#include "stream/net/stream_server.h"
 
 namespace mocap::app {
 

@@ -24,9 +24,9 @@ int run_viewer(const ViewerOptions&) {
 #include "app/live_source.h"
 #include "app/playback_source.h"
 #include "app/session_settings.h"
-#include "stream/bvh_reader.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/settings.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/neuron_skeleton.h"
+#include "app/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
 

@@ -32,7 +32,7 @@ if(MOCAP_BUILD_TESTS)
       endif()
     endforeach()
     add_executable(${name} ${sources} doctest_main.cpp)
-    target_link_libraries(${name} PRIVATE mocap_stream mocap_test_support doctest::doctest
+    target_link_libraries(${name} PRIVATE mocap_stream mocap_app_settings mocap_test_support doctest::doctest
                                           mocap_warnings ${ARGN})
     doctest_discover_tests(${name} TEST_PREFIX "${label}: " ADD_LABELS 0
       PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:"
@@ -85,7 +85,9 @@ endif()
 
 if(MOCAP_FUZZ)
   # The library under test needs coverage instrumentation too, or libFuzzer fuzzes blind.
-  target_compile_options(mocap_stream PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  foreach(lib ${MOCAP_STREAM_LIBRARIES})
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endforeach()
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*.cpp)
   foreach(src ${fuzz_sources})
     get_filename_component(stem ${src} NAME_WE)

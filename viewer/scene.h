@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "stream/angle_history.h"
-#include "stream/interpolation.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/pose.h"
-#include "stream/skeleton.h"
-#include "stream/trail.h"
+#include "stream/analysis/angle_history.h"
+#include "stream/model/interpolation.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/model/pose.h"
+#include "stream/model/skeleton.h"
+#include "stream/analysis/trail.h"
 
 namespace mocap::viewer {
 

@@ -13,7 +13,7 @@
 
 #include <imgui.h>
 
-#include "stream/angle_history.h"
+#include "stream/analysis/angle_history.h"
 #include "viewer/render_backend.h"
 #include "viewer/scene.h"
 #include "viewer/scene_renderer.h"

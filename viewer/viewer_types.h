@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "stream/euler.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/model/euler.h"
+#include "stream/model/neuron_skeleton.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/scene.h"
 

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/motion_line.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/bvh/motion_line.h"
+#include "stream/model/neuron_skeleton.h"
 
 using namespace mocap;
 

@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "stream/frame_decoder.h"
-#include "stream/frame_encoder.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/frame_encoder.h"
 
 // Every operator new in this program is counted: feeding the decoder must allocate nothing.
 static std::size_t g_allocations = 0;

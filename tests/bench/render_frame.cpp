@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/neuron_skeleton.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
 

@@ -15,8 +15,8 @@
 #include <string>
 #include <thread>
 
-#include "stream/stream_client.h"
-#include "stream/stream_server.h"
+#include "stream/net/stream_client.h"
+#include "stream/net/stream_server.h"
 
 using namespace mocap;
 

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
-#include "stream/frame_encoder.h"
-#include "stream/stream_client.h"
-#include "stream/stream_server.h"
+#include "stream/net/frame_encoder.h"
+#include "stream/net/stream_client.h"
+#include "stream/net/stream_server.h"
 
 using namespace mocap;
 

@@ -8,13 +8,13 @@
 #include <new>
 #include <vector>
 
-#include "stream/angle_history.h"
-#include "stream/demo_clip.h"
-#include "stream/interpolation.h"
-#include "stream/playback_clock.h"
-#include "stream/pose.h"
-#include "stream/sensor_health.h"
-#include "stream/trail.h"
+#include "stream/analysis/angle_history.h"
+#include "stream/model/demo_clip.h"
+#include "stream/model/interpolation.h"
+#include "stream/model/playback_clock.h"
+#include "stream/model/pose.h"
+#include "stream/analysis/sensor_health.h"
+#include "stream/analysis/trail.h"
 
 namespace {
 std::size_t g_allocations = 0;

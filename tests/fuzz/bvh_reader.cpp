@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string_view>
 
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "stream/frame_decoder.h"
-#include "stream/frame_encoder.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/frame_encoder.h"
 
 namespace {
 

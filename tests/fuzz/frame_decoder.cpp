@@ -9,7 +9,7 @@
 #include <cstring>
 #include <span>
 
-#include "stream/frame_decoder.h"
+#include "stream/net/frame_decoder.h"
 
 namespace {
 

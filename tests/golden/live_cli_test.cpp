@@ -10,7 +10,7 @@
 #include <string>
 
 #include "image_compare.h"
-#include "stream/bvh_reader.h"
+#include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
 
 namespace {

@@ -2,7 +2,7 @@
 // the camera's orientation conventions, joint sides from names, the --panels list.
 #include <glm/geometric.hpp>
 
-#include "stream/neuron_skeleton.h"
+#include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
 #include "viewer/orbit_camera.h"
 #include "viewer/picking.h"

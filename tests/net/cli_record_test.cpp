@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/net/stream_server.h"
 #include "test_support.h"
 
 using namespace mocap;

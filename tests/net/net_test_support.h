@@ -9,9 +9,9 @@
 #include <thread>
 #include <vector>
 
-#include "stream/frame_decoder.h"
-#include "stream/frame_encoder.h"
-#include "stream/stream_client.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/frame_encoder.h"
+#include "stream/net/stream_client.h"
 
 namespace mocap::test {
 

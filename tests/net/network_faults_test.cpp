@@ -15,9 +15,9 @@
 #include <mutex>
 
 #include "net_test_support.h"
-#include "stream/bvh_reader.h"
-#include "stream/pose.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/pose.h"
+#include "stream/net/stream_server.h"
 #include "test_support.h"
 
 using namespace mocap;

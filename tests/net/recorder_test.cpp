@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include "net_test_support.h"
-#include "stream/bvh_reader.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/recorder.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/net/recorder.h"
+#include "stream/net/stream_server.h"
 #include "test_support.h"
 
 using namespace mocap;

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "net_test_support.h"
-#include "stream/stream_server.h"
+#include "stream/net/stream_server.h"
 
 using namespace mocap;
 using namespace mocap::test;

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <thread>
 
-#include "stream/frame.h"
-#include "stream/triple_buffer.h"
+#include "stream/model/frame.h"
+#include "stream/net/triple_buffer.h"
 
 using mocap::Frame;
 using mocap::TripleBuffer;

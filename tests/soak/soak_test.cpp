@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "assets/embedded_assets.h"
-#include "stream/bvh_reader.h"
-#include "stream/pose.h"
-#include "stream/stream_client.h"
-#include "stream/stream_server.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/pose.h"
+#include "stream/net/stream_client.h"
+#include "stream/net/stream_server.h"
 #include "test_support.h"
 
 using namespace mocap;

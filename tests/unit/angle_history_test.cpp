@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "stream/angle_history.h"
-#include "stream/demo_clip.h"
+#include "stream/analysis/angle_history.h"
+#include "stream/model/demo_clip.h"
 
 using namespace mocap;
 

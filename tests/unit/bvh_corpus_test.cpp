@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
+#include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
 
 using namespace mocap;

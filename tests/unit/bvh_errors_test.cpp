@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
+#include "stream/bvh/bvh_reader.h"
 
 using namespace mocap;
 

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/csv_export.h"
-#include "stream/neuron_skeleton.h"
-#include "stream/pose.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/bvh/csv_export.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/model/pose.h"
 #include "test_support.h"
 
 using namespace mocap;

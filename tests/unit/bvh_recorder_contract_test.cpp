@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
 
 using namespace mocap;

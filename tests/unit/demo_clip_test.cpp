@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "assets/embedded_assets.h"
-#include "stream/bvh_reader.h"
-#include "stream/bvh_writer.h"
-#include "stream/demo_clip.h"
-#include "stream/interpolation.h"
-#include "stream/pose.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/model/demo_clip.h"
+#include "stream/model/interpolation.h"
+#include "stream/model/pose.h"
 
 using namespace mocap;
 

@@ -5,8 +5,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
-#include "stream/euler.h"
-#include "stream/pose.h"
+#include "stream/model/euler.h"
+#include "stream/model/pose.h"
 
 using namespace mocap;
 

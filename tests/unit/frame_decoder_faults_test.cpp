@@ -4,8 +4,8 @@
 #include <random>
 #include <string>
 
-#include "stream/frame_decoder.h"
-#include "stream/frame_encoder.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/frame_encoder.h"
 #include "wire_test_support.h"
 
 using namespace mocap;

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "stream/frame_decoder.h"
-#include "stream/motion_line.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/bvh/motion_line.h"
 #include "test_support.h"
 #include "wire_test_support.h"
 

@@ -6,10 +6,10 @@
 #include <random>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/euler.h"
-#include "stream/interpolation.h"
-#include "stream/neuron_skeleton.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/model/euler.h"
+#include "stream/model/interpolation.h"
+#include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
 
 using namespace mocap;

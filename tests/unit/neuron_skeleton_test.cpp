@@ -1,8 +1,8 @@
 // The Neuron skeleton table, its stream layouts as BVH headers, and recognition.
 #include <doctest/doctest.h>
 
-#include "stream/neuron_skeleton.h"
-#include "stream/pose.h"
+#include "stream/model/neuron_skeleton.h"
+#include "stream/model/pose.h"
 
 using namespace mocap;
 

@@ -5,7 +5,7 @@
 #include <initializer_list>
 #include <limits>
 
-#include "stream/playback_clock.h"
+#include "stream/model/playback_clock.h"
 
 using mocap::PlaybackClock;
 

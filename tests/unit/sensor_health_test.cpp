@@ -7,8 +7,8 @@
 #include <cmath>
 #include <vector>
 
-#include "stream/bvh_reader.h"
-#include "stream/sensor_health.h"
+#include "stream/bvh/bvh_reader.h"
+#include "stream/analysis/sensor_health.h"
 #include "test_support.h"
 
 using namespace mocap;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "stream/settings.h"
+#include "app/settings.h"
 #include "test_support.h"
 
 using namespace mocap;

@@ -1,7 +1,7 @@
 // The trail ring: trimmed by age and capacity, restarted when time goes back, faded by age.
 #include <doctest/doctest.h>
 
-#include "stream/trail.h"
+#include "stream/analysis/trail.h"
 
 using mocap::Trail;
 

@@ -1,8 +1,8 @@
 // TripleBuffer semantics on one thread: newest wins, nothing new means no take, overwrites.
 #include <doctest/doctest.h>
 
-#include "stream/frame.h"
-#include "stream/triple_buffer.h"
+#include "stream/model/frame.h"
+#include "stream/net/triple_buffer.h"
 
 using mocap::Frame;
 using mocap::TripleBuffer;

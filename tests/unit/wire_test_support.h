@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "stream/frame_decoder.h"
-#include "stream/frame_encoder.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/frame_encoder.h"
 
 namespace mocap::test {
 

@@ -1,0 +1,51 @@
+// Reads .bvh files (any hierarchy) into a Clip, with file:line:column errors for bad input.
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "stream/model/skeleton.h"
+
+namespace mocap {
+
+// A malformed or unreadable file. what() is "file:line:col: message"; line and column are
+// 1-based (bytes, a tab counts one). line == 0 means no position in the text applies (the
+// file could not be opened or read); what() is then "file: message".
+struct BvhError : std::runtime_error {
+  BvhError(std::string file, std::size_t line, std::size_t column, std::string message);
+  std::string file;
+  std::size_t line = 0, column = 0;
+  std::string message;
+};
+
+struct BvhReadOptions {
+  // Accept a motion section cut short (a recording whose process was killed): keep every
+  // complete frame, drop a trailing partial line, accept fewer or more frames than
+  // "Frames:" declares (a recorder patches the count only now and then), and say so in
+  // Clip::warnings. A malformed header or a bad value inside the motion is still an error.
+  bool recover = false;
+  // Called now and then while reading motion with the fraction of the text done; return
+  // false to cancel (read_bvh then throws BvhError "cancelled").
+  std::function<bool(double fraction)> progress;
+};
+
+// Limits that turn absurd input into clean errors.
+inline constexpr std::size_t kBvhMaxDepth = 256;        // nested JOINT blocks
+inline constexpr std::size_t kBvhMaxNameLength = 1024;  // bytes of a joint name
+
+// The format read: HIERARCHY, one or more ROOT blocks (OFFSET and CHANNELS in either order,
+// then JOINT / End Site children), MOTION, "Frames: N", "Frame Time: T", then one frame a
+// line. Keywords are case-insensitive; CRLF, tabs, blank lines and a missing final newline
+// are fine; a joint name is the rest of its line, trimmed. A frame must be on one line:
+// every real writer does that, and it is what lets an error name the frame that is short.
+Clip read_bvh(std::string_view text, std::string_view file_name = "<memory>",
+              const BvhReadOptions& options = {});
+// Parses the header in place from a memory mapping and streams the motion through a 1 MB
+// pread() buffer, so peak memory is the float data plus about a megabyte (a single line
+// longer than the buffer is read from the mapping, which costs that line's size).
+Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options = {});
+
+}  // namespace mocap

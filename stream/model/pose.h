@@ -1,0 +1,30 @@
+// Forward kinematics: one frame's values -> global joint and end-site transforms.
+#pragma once
+#include <glm/mat4x4.hpp>
+#include <span>
+#include <vector>
+
+#include "stream/model/skeleton.h"
+
+namespace mocap {
+
+// Global transforms of every joint and end site for one frame. Sized once for a skeleton;
+// evaluate() then allocates nothing, so it can run on the render loop every frame.
+struct Pose {
+  std::vector<glm::mat4> joint_global;  // joint -> world (translation = joint position)
+  std::vector<glm::vec3> end_site_position;
+
+  explicit Pose(const Skeleton& skeleton = {});
+  void resize(const Skeleton& skeleton);
+  glm::vec3 joint_position(std::size_t j) const { return glm::vec3(joint_global[j][3]); }
+};
+
+// A joint's local transform: T * R, where T is the joint's position channels when it has
+// any (they *replace* the OFFSET, as Blender, MotionBuilder and Axis Neuron read them) and
+// its OFFSET otherwise, and R composes its rotation channels intrinsically in listed order.
+glm::mat4 local_transform(const Joint& joint, std::span<const float> frame_values);
+
+// Fills `pose` (which must be sized for `skeleton`). `values` may be empty: the rest pose.
+void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose& pose);
+
+}  // namespace mocap
