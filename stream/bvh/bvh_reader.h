@@ -1,6 +1,7 @@
 // Reads .bvh files (any hierarchy) into a Clip, with file:line:column errors for bad input.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -30,6 +31,8 @@ struct BvhReadOptions {
   // Called now and then while reading motion with the fraction of the text done; return
   // false to cancel (read_bvh then throws BvhError "cancelled").
   std::function<bool(double fraction)> progress;
+  // read_bvh_file refuses a larger file (a clear error instead of exhausting memory).
+  std::uint64_t max_file_bytes = std::uint64_t{8} << 30;
 };
 
 // Limits that turn absurd input into clean errors.
@@ -43,9 +46,10 @@ inline constexpr std::size_t kBvhMaxNameLength = 1024;  // bytes of a joint name
 // every real writer does that, and it is what lets an error name the frame that is short.
 Clip read_bvh(std::string_view text, std::string_view file_name = "<memory>",
               const BvhReadOptions& options = {});
-// Parses the header in place from a memory mapping and streams the motion through a 1 MB
-// pread() buffer, so peak memory is the float data plus about a megabyte (a single line
-// longer than the buffer is read from the mapping, which costs that line's size).
+// Reads the whole file into memory (peak memory: the file plus the float data), then
+// parses it as read_bvh does. A pipe, a device or a directory is refused before anything
+// is read ("file: is not a regular file (a character device)"), and so is a file larger
+// than options.max_file_bytes; a file that becomes shorter while it is read is an error.
 Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 }  // namespace mocap

@@ -1,0 +1,277 @@
+// MOTION parsing: the frame count and time, then the frame loop with its checks (count,
+// short and long lines, a cut last line when recovering) and its progress calls.
+#include "stream/bvh/bvh_motion.h"
+
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace mocap::bvh_detail {
+
+namespace {
+
+// Asks for transparent huge pages on a large, not yet touched float array: first-touch
+// page faults are then 512 times fewer, which matters when a clip is hundreds of MB.
+void prefer_huge_pages(std::vector<float>& values) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  const std::size_t bytes = values.capacity() * sizeof(float);
+  if (bytes < 4 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(values.data());
+  const std::uintptr_t first = (begin + kHuge - 1) / kHuge * kHuge;
+  const std::uintptr_t last = (begin + bytes) / kHuge * kHuge;
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)values;
+#endif
+}
+
+}  // namespace
+
+// "Frames:" and "Time:" may be glued to their value ("Frames:12").
+Token MotionParser::keyword_value(const Token& keyword, std::string_view word, const char* what) {
+  if (keyword.text.size() > word.size()) {
+    Token v = keyword;
+    v.text.remove_prefix(word.size());
+    v.offset += word.size();
+    v.column += word.size();
+    return v;
+  }
+  const Token v = lex_.next();
+  if (v.eof()) lex_.fail(v, std::string("unexpected end of file: expected ") + what);
+  return v;
+}
+
+std::uint64_t MotionParser::parse_frame_count(Token& frames_value) {
+  const Token frames_kw = lex_.next();
+  if (!istarts_with(frames_kw.text, "Frames:"))
+    lex_.fail(frames_kw, "expected 'Frames:' after MOTION, found " + quote(frames_kw.text));
+  frames_value = keyword_value(frames_kw, "Frames:", "the frame count");
+  std::uint64_t declared = 0;
+  const WholeNumber parsed = parse_whole_number(frames_value.text, declared);
+  if (parsed == WholeNumber::NotANumber)
+    lex_.fail(frames_value, "expected a whole number of frames after 'Frames:', found " +
+                                quote(frames_value.text));
+  if (parsed == WholeNumber::TooLarge)
+    lex_.fail(frames_value, "frame count " + quote(frames_value.text) + " is absurdly large");
+  return declared;
+}
+
+void MotionParser::parse_frame_time() {
+  const Token frame_kw = lex_.next();
+  if (!iequals(frame_kw.text, "Frame"))
+    lex_.fail(frame_kw, "expected 'Frame Time:', found " + quote(frame_kw.text));
+  const Token time_kw = lex_.next();
+  if (!istarts_with(time_kw.text, "Time:"))
+    lex_.fail(time_kw, "expected 'Frame Time:', found 'Frame' then " + quote(time_kw.text));
+  const Token time_value = keyword_value(time_kw, "Time:", "the frame time");
+  double frame_time = 0.0;
+  const char* b = time_value.text.data();
+  const char* e = b + time_value.text.size();
+  auto [stop, ec] = std::from_chars(b, e, frame_time);
+  if (ec != std::errc() || stop != e)
+    lex_.fail(time_value,
+              "expected a number of seconds after 'Frame Time:', found " + quote(time_value.text));
+  if (!std::isfinite(frame_time) || frame_time < 0.0)
+    lex_.fail(time_value, "frame time " + quote(time_value.text) + " is not a finite number >= 0");
+  clip_.frame_time = frame_time;
+
+  // The rest of the Frame Time line must be empty; motion starts on the next line.
+  std::size_t rest_column = 0;
+  std::string_view rest = lex_.rest_of_line(rest_column);
+  for (std::size_t i = 0; i < rest.size(); ++i)
+    if (!is_space(rest[i]))
+      lex_.fail(lex_.line(), rest_column + i,
+                "unexpected " + quote(rest.substr(i)) +
+                    " after the frame time (frames start on the next line)");
+  lex_.skip_line();
+}
+
+void MotionParser::parse(const Token& motion_keyword) {
+  motion_keyword_ = motion_keyword;
+  Token frames_value;
+  const std::uint64_t declared = parse_frame_count(frames_value);
+  parse_frame_time();
+  if (clip_.skeleton.values_per_frame == 0)
+    lex_.fail(motion_keyword_, "the hierarchy declares no channels");
+  read_frames(declared, frames_value);
+}
+
+std::size_t MotionParser::initial_reserve(std::uint64_t declared, std::uint64_t room,
+                                          bool absurd) const {
+  // Beyond the room, reserve only what the bytes can hold; a specific error inside the
+  // motion, if any, is reported first, and the count itself at the end.
+  std::uint64_t reserve = absurd ? room : declared;
+  if (options_.recover) {
+    // A recording's count may be stale: estimate the frames from the first line's length.
+    const std::string_view text = lex_.text();
+    const std::size_t start = lex_.pos();
+    const std::size_t remaining = text.size() - start;
+    const void* first_nl = std::memchr(text.data() + start, '\n', remaining);
+    const std::size_t first_line =
+        first_nl
+            ? static_cast<std::size_t>(static_cast<const char*>(first_nl) - text.data()) - start + 1
+            : remaining;
+    if (first_line > 0) {
+      const std::uint64_t estimate = remaining / first_line + remaining / (first_line * 8) + 16;
+      reserve = std::min<std::uint64_t>(room, std::max(reserve, estimate));
+    }
+  }
+  return static_cast<std::size_t>(reserve);
+}
+
+void MotionParser::read_frames(std::uint64_t declared, const Token& frames_value) {
+  const std::string_view text = lex_.text();
+  const std::size_t n = clip_.skeleton.values_per_frame;
+  Progress p;
+  p.start = lex_.pos();
+  const std::size_t remaining = text.size() - p.start;
+  // A frame takes at least 2n bytes: n one-digit values, n-1 separators, a line end
+  // (which the last line may lack). So the declared count is checked against the bytes
+  // before anything is reserved from it.
+  const std::uint64_t room = (static_cast<std::uint64_t>(remaining) + 1) / (2 * n);
+  const bool absurd = declared > room;
+  // Reserved, not filled: pages are touched only as frames are written, so an
+  // over-estimate costs address space, not memory.
+  p.capacity = initial_reserve(declared, room, absurd);
+  clip_.values.reserve(p.capacity * n);
+  prefer_huge_pages(clip_.values);
+
+  constexpr std::size_t kCheckEvery = std::size_t{1} << 20;  // bytes between progress calls
+  std::size_t next_check = p.start + kCheckEvery;
+  p.line = lex_.line();
+  p.eof_line = p.line;
+  p.eof_column = p.start - lex_.line_start() + 1;
+  std::size_t offset = p.start;
+  while (offset < text.size()) {
+    Line l;
+    l.offset = offset;
+    const char* begin = text.data() + offset;
+    const char* nl = static_cast<const char*>(std::memchr(begin, '\n', text.size() - offset));
+    l.terminated = nl != nullptr;
+    l.text =
+        std::string_view(begin, nl ? static_cast<std::size_t>(nl - begin) : text.size() - offset);
+    offset += l.text.size() + (l.terminated ? 1 : 0);
+    if (!take_line(l, declared, p)) break;
+    p.eof_line = l.terminated ? p.line + 1 : p.line;
+    p.eof_column = l.terminated ? 1 : l.text.size() + 1;
+    ++p.line;
+    if (offset >= next_check) {
+      next_check = offset + kCheckEvery;
+      if (options_.progress &&
+          !options_.progress(static_cast<double>(offset) / static_cast<double>(text.size())))
+        lex_.fail(p.line, 1, "cancelled");
+    }
+  }
+  check_count(declared, frames_value, remaining, room, absurd, p);
+  clip_.values.resize(p.frame * n);  // drops a slot left by a blank or dropped last line
+  clip_.frame_count = p.frame;
+  if (options_.progress) options_.progress(1.0);
+}
+
+// Past the declared count only blank lines may follow, unless recovering; below it the
+// reservation was capped by the bytes (an absurd count), so grow.
+void MotionParser::grow(const Line& l, std::uint64_t declared, Progress& p) {
+  const MotionLineResult blank = parse_motion_line(l.text, {});
+  if (blank.ok()) return;
+  if (!options_.recover && p.frame >= declared)
+    lex_.fail(p.line, blank.error_column + 1,
+              "more frames than the " + std::to_string(declared) + " declared by 'Frames:'");
+  // Grow once by the frames the rest of the text likely holds (at the average line length
+  // so far), never past what its bytes can hold.
+  const std::size_t n = clip_.skeleton.values_per_frame;
+  const std::size_t left = lex_.text().size() - l.offset;
+  const std::size_t room_left = (left + 1) / (2 * n);
+  const std::size_t average =
+      p.frame > 0 ? std::max<std::size_t>(1, (l.offset - p.start) / p.frame) : 2 * n;
+  const std::size_t likely = left / average + left / (average * 8) + 16;
+  p.capacity += std::max<std::size_t>(1, std::min(likely, room_left));
+  clip_.values.reserve(p.capacity * n);
+  prefer_huge_pages(clip_.values);
+}
+
+bool MotionParser::take_line(const Line& l, std::uint64_t declared, Progress& p) {
+  if (p.frame == p.capacity) grow(l, declared, p);
+  if (p.frame >= p.capacity) return true;  // a blank line past the reservation
+  const std::size_t n = clip_.skeleton.values_per_frame;
+  const bool cut = options_.recover && !l.terminated;  // a partial last line may be dropped
+  std::vector<float>& values = clip_.values;
+  values.resize((p.frame + 1) * n);  // within the capacity: no reallocation
+  const MotionLineResult r =
+      parse_motion_line(l.text, std::span<float>(values.data() + p.frame * n, n));
+  if (!r.ok()) {
+    if (cut) {
+      clip_.warnings.push_back("dropped a partial last line " + std::to_string(p.line) +
+                               " (the file ends inside a value)");
+      return false;
+    }
+    fail_value(p.line, l.text, r, p.frame);
+  }
+  if (r.count == n) {
+    if (cut && p.frame >= declared) {
+      clip_.warnings.push_back("dropped the unterminated last line " + std::to_string(p.line) +
+                               ": it lies beyond the declared frame count and may be cut");
+      return false;
+    }
+    ++p.frame;
+  } else if (r.count != 0) {
+    if (cut) {
+      clip_.warnings.push_back("dropped a partial last line " + std::to_string(p.line) + " (" +
+                               std::to_string(r.count) + " of " + std::to_string(n) + " values)");
+      return false;
+    }
+    std::size_t used = l.text.size();
+    while (used > 0 && is_motion_separator(l.text[used - 1])) --used;
+    lex_.fail(p.line, used + 1,
+              "frame " + std::to_string(p.frame + 1) + " has " + std::to_string(r.count) +
+                  " values, expected " + std::to_string(n) + " (a frame is one line)");
+  }
+  return true;
+}
+
+void MotionParser::check_count(std::uint64_t declared, const Token& frames_value,
+                               std::size_t remaining, std::uint64_t room, bool absurd,
+                               const Progress& p) {
+  const std::size_t n = clip_.skeleton.values_per_frame;
+  if (p.frame < declared && absurd && !options_.recover) {
+    lex_.fail(frames_value, "Frames: " + std::string(frames_value.text) +
+                                " declares more frames than the remaining " +
+                                std::to_string(remaining) + " bytes can hold (at most " +
+                                std::to_string(room) + " frames of " + std::to_string(n) +
+                                " values)");
+  }
+  if (p.frame < declared) {
+    const std::string what = "the file ends after " + std::to_string(p.frame) + " of " +
+                             std::to_string(declared) + " declared frames";
+    if (!options_.recover) lex_.fail(p.eof_line, p.eof_column, what);
+    clip_.warnings.push_back(what);
+  } else if (p.frame > declared) {
+    clip_.warnings.push_back("kept " + std::to_string(p.frame - declared) + " frames beyond the " +
+                             std::to_string(declared) + " declared by 'Frames:'");
+  }
+}
+
+void MotionParser::fail_value(std::size_t line, std::string_view line_text,
+                              const MotionLineResult& r, std::size_t frame) {
+  const std::size_t col = r.error_column;
+  std::size_t stop = col;
+  while (stop < line_text.size() && !is_motion_separator(line_text[stop])) ++stop;
+  const std::string token = quote(line_text.substr(col, stop - col));
+  const std::string where = "frame " + std::to_string(frame + 1) + ": ";
+  switch (r.status) {
+    case MotionLineResult::Status::TooMany:
+      lex_.fail(line, col + 1,
+                where + "more than " + std::to_string(clip_.skeleton.values_per_frame) +
+                    " values (a frame is one line)");
+    case MotionLineResult::Status::NonFinite:
+      lex_.fail(line, col + 1, where + "value " + token + " is not a finite float");
+    default:
+      lex_.fail(line, col + 1, where + "expected a number, found " + token);
+  }
+}
+
+}  // namespace mocap::bvh_detail

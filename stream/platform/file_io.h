@@ -1,0 +1,80 @@
+// The one file-access layer of stream/: a whole file read into memory (regular files only,
+// with a size bound) and a take file written, patched in place and synced. The interface
+// holds no POSIX or Win32 type: file_io_posix.cpp implements it here, a Win32 file can too.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace mocap::platform {
+
+// A file's bytes, read once. Not zero-filled before the read (a clip can be large).
+struct FileBytes {
+  std::unique_ptr<char[]> data;
+  std::size_t size = 0;
+  std::string_view view() const { return {data.get(), size}; }
+};
+
+// Larger files are refused rather than read (a clip of 60 min at 120 Hz is about 1 GB).
+inline constexpr std::uint64_t kDefaultMaxFileBytes = std::uint64_t{8} << 30;
+
+// Reads the whole of a regular file into `out`. On failure returns false and sets `error`
+// to words without the path: "cannot open: No such file or directory", "is a directory",
+// "is not a regular file (a character device)", "is larger than the 8589934592-byte
+// limit", "the file became shorter while it was read (12 of 400 bytes)", ... A pipe or a
+// device is refused before anything is read, so /dev/zero costs no memory. A file that
+// grows while it is read gives the bytes it had when it was opened.
+bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
+                     std::string& error);
+
+// How TakeFile::create treats an existing path.
+enum class CreateMode : unsigned char {
+  Exclusive,  // refuse an existing path (the default: a take is never replaced silently)
+  Overwrite,  // truncate an existing file
+};
+
+// A file being written front to back, with a few fixed-width fields patched in place
+// (a BVH "Frames:" count and "Frame Time:"). Not thread-safe: one thread owns it. After a
+// failure the file is closed and error() says why; every later call returns false.
+class TakeFile {
+ public:
+  TakeFile();
+  ~TakeFile();  // closes without reporting (call close() to know whether it worked)
+  TakeFile(TakeFile&&) noexcept;
+  TakeFile& operator=(TakeFile&&) noexcept;
+  TakeFile(const TakeFile&) = delete;
+  TakeFile& operator=(const TakeFile&) = delete;
+
+  // Creates `path` (its folder must exist). False with error() on failure, e.g.
+  // "cannot create take.bvh: File exists".
+  bool create(const std::filesystem::path& path, CreateMode mode);
+  // Appends all of `size` bytes at the end (retried on interruption; a short write such as
+  // a full disk is an error).
+  bool write(const char* data, std::size_t size);
+  // Overwrites `size` bytes at `offset` (which must lie in what was written).
+  bool patch(std::uint64_t offset, const char* data, std::size_t size);
+  // Asks the system to put what was written on the disk (fsync).
+  bool sync();
+  // Closes the file; false if closing reported an error (NFS, quota: the data may be lost)
+  // or an earlier call had failed. Closing a file never opened returns true.
+  bool close();
+
+  bool is_open() const;
+  std::uint64_t size() const { return size_; }  // bytes appended so far
+  const std::string& path() const { return path_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  struct Handle;
+  bool fail(std::string message);  // closes, keeps the message, returns false
+
+  std::unique_ptr<Handle> handle_;
+  std::string path_;
+  std::string error_;
+  std::uint64_t size_ = 0;
+};
+
+}  // namespace mocap::platform
