@@ -20,7 +20,10 @@ int main(int argc, char** argv) {
       ->default_str("127.0.0.1:7001");
   cli.add_flag("--udp", o.udp, "live: receive UDP datagrams on PORT instead of TCP");
   cli.add_flag("--demo", o.demo, "start the built-in sender with the demo clip and connect to it");
-  cli.add_option("--record", o.record, "record every received frame to OUT.bvh");
+  cli.add_option("--record", o.record,
+                 "record every received frame to OUT.bvh (avatar k >= 1 to OUT.avatar<k>.bvh)");
+  cli.add_flag("--overwrite", o.overwrite, "--record may replace existing files");
+  cli.add_option("--udp-from", o.udp_from, "--udp: accept datagrams only from HOST (an IP address)");
   cli.add_option("--duration", o.duration,
                  "stop after S seconds (headless live runs; a window closes by itself)");
   cli.add_option("--demo-avatars", o.demo_avatars, "--demo: the sender streams N avatars (1-8)")

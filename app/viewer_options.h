@@ -21,7 +21,9 @@ struct ViewerOptions {
   std::string connect;        // --connect HOST:PORT ("" = not live; default 127.0.0.1:7001)
   bool udp = false;           // --udp: receive UDP datagrams on PORT instead of TCP
   bool demo = false;          // --demo: in-process emulator with the demo clip
-  std::string record;         // --record OUT.bvh
+  std::string record;         // --record OUT.bvh (avatar k >= 1: OUT.avatar<k>.bvh)
+  bool overwrite = false;     // --overwrite: --record may replace existing files
+  std::string udp_from;       // --udp-from HOST: accept datagrams only from HOST
   double duration = 0.0;      // --duration S (headless live runs)
   int demo_avatars = 1;       // --demo-avatars N: the demo sender streams N avatars
   std::string avatars = "side-by-side";  // --avatars side-by-side|in-place (several avatars)

@@ -29,6 +29,10 @@ struct Frame {
   std::int64_t receive_time_ns = 0;  // steady clock, set by whoever received the bytes
   std::uint32_t value_count = 0;
   std::array<float, kMaxValues> values{};
+  // A text frame's value tokens as the sender wrote them (the recorder keeps its decimals).
+  // Points into the decoder's bytes: valid only during FrameSink::on_frame, and empty in
+  // every copy the client publishes.
+  std::string_view text_values;
 
   std::span<const float> view() const { return {values.data(), value_count}; }
   std::string_view name() const { return {avatar_name.data()}; }

@@ -1,22 +1,18 @@
-// Recorder: BVH text written with POSIX write/pwrite so that the Frames count can be patched
-// in place; whatever reached write() survives a killed process (the kernel has it).
+// Recorder: per-avatar takes over one TakeWriter. Formatting happens here (network thread),
+// the disk is the writer's; the only lock taken is the writer's, once per block.
 #include "stream/net/recorder.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
+#include <filesystem>
 
 #include "stream/bvh/bvh_writer.h"
+#include "stream/bvh/motion_line.h"
 
 namespace mocap {
 
 namespace {
-constexpr double kDefaultFrameTime = 1.0 / 60.0;
+constexpr double kDefaultFrameTime = 1.0 / 60.0;  // until the stream's rate is known
 }
 
 double snap_frame_time(double measured) {
@@ -28,76 +24,183 @@ double snap_frame_time(double measured) {
   return measured;
 }
 
-Recorder::Recorder() : Recorder(Options{}) {}
-Recorder::Recorder(Options options) : options_(options) {}
-Recorder::~Recorder() {
-  stop();
+std::string take_path(const std::string& base, std::uint32_t avatar, std::uint32_t part) {
+  if (avatar == 0 && part <= 1) return base;
+  std::filesystem::path p(base);
+  const std::string ext = p.has_extension() ? p.extension().string() : std::string(".bvh");
+  std::string suffix;
+  if (avatar != 0) suffix += ".avatar" + std::to_string(avatar);
+  if (part > 1) suffix += ".part" + std::to_string(part);
+  p.replace_extension();
+  return p.string() + suffix + ext;
 }
 
-bool Recorder::start(const std::string& path, const Skeleton& header, double frame_time) {
+void Recorder::RateEstimator::add(std::int64_t t_ns) {
+  times_[head_] = t_ns;
+  head_ = (head_ + 1) % kTimes;
+  count_ = std::min(count_ + 1, kTimes);
+}
+
+double Recorder::RateEstimator::frame_time() const {
+  if (count_ < 2) return 0.0;
+  if (count_ <= kSpan) {  // too few for spans: the mean gap
+    const std::int64_t first = times_[(head_ + kTimes - count_) % kTimes];
+    const std::int64_t last = times_[(head_ + kTimes - 1) % kTimes];
+    return static_cast<double>(last - first) * 1e-9 / static_cast<double>(count_ - 1);
+  }
+  std::array<double, kTimes> spans;
+  const std::size_t oldest = (head_ + kTimes - count_) % kTimes;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + kSpan < count_; ++i) {
+    const std::int64_t a = times_[(oldest + i) % kTimes];
+    const std::int64_t b = times_[(oldest + i + kSpan) % kTimes];
+    spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan);
+  }
+  auto mid = spans.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(spans.begin(), mid, spans.begin() + static_cast<std::ptrdiff_t>(n));
+  return *mid;
+}
+
+Recorder::Recorder() : Recorder(Options{}) {}
+
+Recorder::Recorder(Options options)
+    : options_(options), writer_(std::make_unique<TakeWriter>(options.writer)) {
+  takes_.reserve(kMaxTakes);
+  line_.reserve(Frame::kMaxValues * 24 + 64);
+}
+
+Recorder::~Recorder() {
   stop();
-  error_.clear();
-  frames_ = flushed_frames_ = rejected_ = timed_frames_ = 0;
-  first_time_ns_ = last_time_ns_ = last_flush_ns_ = 0;
-  path_ = path;
-  values_per_frame_ = header.values_per_frame;
-  if (values_per_frame_ == 0) {
-    error_ = "recorder: the header has no channels";
-    return false;
-  }
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    error_ = "recorder: cannot create " + path + ": " + std::strerror(errno);
-    return false;
-  }
-  fd_ = fd;
+  wait();
+}
 
-  std::string text = bvh_header_text(header);
-  text += "Frames: ";
-  frames_offset_ = text.size();
-  text.append(kFramesFieldWidth, ' ');
-  text[frames_offset_] = '0';
-  text += "\nFrame Time: ";
-  frame_time_offset_ = text.size();
-  char number[64];
-  const int n = std::snprintf(number, sizeof number, "%.*g", 9,
-                              frame_time > 0.0 ? frame_time : kDefaultFrameTime);
-  std::string field(number, static_cast<std::size_t>(n));
-  field.resize(kFrameTimeFieldWidth, ' ');
-  text += field;
-  text += '\n';
-  if (!write_all(text.data(), text.size())) return false;
+std::string Recorder::refusal(const RecordRequest& request) {
+  namespace fs = std::filesystem;
+  const fs::path path(request.path);
+  std::error_code ec;
+  if (request.path.empty()) return "recorder: no file name";
+  if (!request.overwrite && fs::exists(fs::symlink_status(path, ec)))
+    return "recorder: " + request.path +
+           " exists; a take is never overwritten (choose another name, or --overwrite)";
+  if (const fs::path folder = path.parent_path(); !folder.empty() && !fs::is_directory(folder, ec))
+    return "recorder: cannot record to " + request.path + ": the folder " + folder.string() +
+           " does not exist";
+  return {};
+}
 
-  // A motion line is at most ~16 characters a value; reserve enough that append() never
-  // reallocates between flushes.
-  buffer_.clear();
-  buffer_.reserve(options_.flush_bytes + values_per_frame_ * 20 + 64);
+bool Recorder::start(RecordRequest request) {
+  stop();
+  takes_.clear();
+  frames_ = rejected_ = 0;
+  first_ns_ = last_ns_ = last_flush_ns_ = 0;
+  request_ = std::move(request);
+  error_ = refusal(request_);
+  if (!error_.empty()) return false;
+  active_ = true;
   return true;
 }
 
-bool Recorder::append(std::span<const float> values, std::int64_t time_ns) {
-  if (fd_ < 0) return false;
-  if (values.size() != values_per_frame_) {
-    ++rejected_;
-    return false;
+Recorder::Take* Recorder::open_take(std::uint32_t avatar, std::uint32_t part, std::size_t values) {
+  Skeleton header;
+  if (request_.generic_header && request_.generic_header->values_per_frame == values) {
+    header = *request_.generic_header;
+  } else if (auto layout = layout_for_value_count(values, request_.variant, request_.order)) {
+    header = neuron_skeleton(*layout);
+  } else {
+    error_ = "recorder: avatar " + std::to_string(avatar) + ": no BVH header for " +
+             std::to_string(values) + " values a frame (load a matching header)";
+    return nullptr;
   }
-  append_motion_line(values, buffer_);
+  if (takes_.size() >= kMaxTakes) {
+    error_ = "recorder: more than " + std::to_string(kMaxTakes) + " takes in one recording";
+    return nullptr;
+  }
+  Take t;
+  t.avatar = avatar;
+  t.part = part;
+  t.values = values;
+  t.path = take_path(request_.path, avatar, part);
+  t.open = true;
+  std::string text = bvh_header_text(header);
+  text += "Frames: ";
+  const std::size_t frames_offset = text.size();
+  text += '0';
+  text.append(kFramesFieldWidth - 1, ' ');
+  text += "\nFrame Time: ";
+  const std::size_t time_offset = text.size();
+  std::string time =
+      frame_time_text(request_.frame_time > 0.0 ? request_.frame_time : kDefaultFrameTime);
+  time.resize(kFrameTimeFieldWidth, ' ');
+  text += time;
+  text += '\n';
+  const auto mode =
+      request_.overwrite ? platform::CreateMode::Overwrite : platform::CreateMode::Exclusive;
+  t.id = writer_->open(t.path, std::move(text), frames_offset, kFramesFieldWidth, time_offset,
+                       kFrameTimeFieldWidth, mode);
+  takes_.push_back(std::move(t));
+  return &takes_.back();
+}
+
+// The open take of `avatar`; a new part when its layout changed; null when none can be.
+Recorder::Take* Recorder::take_for(std::uint32_t avatar, std::size_t values) {
+  Take* current = nullptr;
+  std::uint32_t parts = 0;
+  for (Take& t : takes_) {
+    if (t.avatar != avatar) continue;
+    parts = std::max(parts, t.part);
+    if (t.open) current = &t;
+  }
+  if (current && current->values == values) return current;
+  if (current) close_take(*current);  // the layout changed: this part is done
+  return open_take(avatar, parts + 1, values);
+}
+
+void Recorder::append(std::uint32_t avatar, std::span<const float> values, std::int64_t time_ns,
+                      std::string_view text_values) {
+  if (!active_) return;
+  Take* take = take_for(avatar, values.size());
+  if (!take) {
+    ++rejected_;
+    return;
+  }
+  line_.clear();
+  if (!text_values.empty()) {
+    // The sender's tokens, one space apart (its separators may be tabs, runs, NULs).
+    std::size_t i = 0;
+    while (i < text_values.size()) {
+      while (i < text_values.size() && is_motion_separator(text_values[i])) ++i;
+      const std::size_t begin = i;
+      while (i < text_values.size() && !is_motion_separator(text_values[i])) ++i;
+      if (i == begin) break;
+      if (!line_.empty()) line_ += ' ';
+      line_.append(text_values.substr(begin, i - begin));
+    }
+    line_ += '\n';
+  } else {
+    append_motion_line(values, line_);
+  }
+  if (!writer_->append(take->id, line_)) {
+    ++take->overflow;
+    return;
+  }
+  ++take->frames;
   ++frames_;
   if (time_ns != 0) {
-    if (timed_frames_ == 0) {
-      first_time_ns_ = time_ns;
-      if (last_flush_ns_ == 0) last_flush_ns_ = time_ns;
-    }
-    last_time_ns_ = time_ns;
-    ++timed_frames_;
+    take->rate.add(time_ns);
+    if (first_ns_ == 0) first_ns_ = time_ns;
+    last_ns_ = time_ns;
+    if (last_flush_ns_ == 0) last_flush_ns_ = time_ns;
+    flush_if_due(time_ns);
   }
-  if (buffer_.size() >= options_.flush_bytes) return flush();
-  if (time_ns != 0) flush_if_due(time_ns);
-  return fd_ >= 0;
+}
+
+double Recorder::frame_time_of(const Take& t) const {
+  if (request_.frame_time > 0.0) return request_.frame_time;
+  return snap_frame_time(t.rate.frame_time());
 }
 
 void Recorder::flush_if_due(std::int64_t now_ns) {
-  if (fd_ < 0) return;
+  if (!active_) return;
   if (last_flush_ns_ == 0) {
     last_flush_ns_ = now_ns;
     return;
@@ -108,85 +211,49 @@ void Recorder::flush_if_due(std::int64_t now_ns) {
   }
 }
 
-bool Recorder::flush() {
-  if (fd_ < 0) return false;
-  if (frames_ == flushed_frames_) return true;
-  // Lines first, then the count: at every instant the count never exceeds the lines.
-  if (!write_all(buffer_.data(), buffer_.size())) return false;
-  buffer_.clear();
-  if (!patch_frames(frames_)) return false;
-  flushed_frames_ = frames_;
-  return true;
+void Recorder::flush() {
+  for (Take& t : takes_)
+    if (t.open) writer_->hand_off(t.id, frame_time_of(t));
 }
 
-void Recorder::stop(double frame_time) {
-  if (fd_ < 0) return;
-  flush();
-  if (fd_ >= 0) {
-    double t = frame_time;
-    if (!(t > 0.0)) t = snap_frame_time(measured_frame_time());
-    if (t > 0.0) patch_frame_time(t);
-  }
-  if (fd_ >= 0) {
-    ::close(fd_);
-    fd_ = -1;
-  }
+void Recorder::close_take(Take& t) {
+  writer_->close(t.id, frame_time_of(t));
+  t.open = false;
+}
+
+void Recorder::stop() {
+  if (!active_) return;
+  for (Take& t : takes_)
+    if (t.open) close_take(t);
+  active_ = false;
+}
+
+void Recorder::wait() {
+  writer_->wait_idle();
+}
+
+TakeStatus Recorder::take_status(std::size_t i) const {
+  const Take& t = takes_[i];
+  const TakeFileResult r = writer_->result(t.id);
+  TakeStatus s;
+  s.avatar = t.avatar;
+  s.part = t.part;
+  s.value_count = static_cast<std::uint32_t>(t.values);
+  set_text(s.path, t.path);
+  s.frames = t.frames;
+  s.frames_on_disk = r.frames_on_disk;
+  s.overflow = t.overflow;
+  s.lost = r.frames_lost;
+  s.frame_time = frame_time_of(t);
+  s.created = r.created;
+  s.open = t.open;
+  s.closed = r.closed;
+  set_text(s.error, r.error);
+  return s;
 }
 
 double Recorder::elapsed_s() const {
-  return timed_frames_ > 0 ? static_cast<double>(last_time_ns_ - first_time_ns_) * 1e-9 : 0.0;
-}
-
-double Recorder::measured_frame_time() const {
-  if (timed_frames_ < 2) return 0.0;
-  return elapsed_s() / static_cast<double>(timed_frames_ - 1);
-}
-
-bool Recorder::write_all(const char* data, std::size_t size) {
-  while (size > 0) {
-    const ssize_t n = ::write(fd_, data, size);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error_ = "recorder: write to " + path_ + " failed: " + std::strerror(errno);
-      ::close(fd_);
-      fd_ = -1;
-      return false;
-    }
-    data += n;
-    size -= static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-bool Recorder::patch(std::uint64_t offset, const char* text, std::size_t width) {
-  char field[32];
-  std::memset(field, ' ', sizeof field);
-  std::memcpy(field, text, std::min(std::strlen(text), width));
-  std::size_t done = 0;
-  while (done < width) {
-    const ssize_t n = ::pwrite(fd_, field + done, width - done, static_cast<off_t>(offset + done));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error_ = "recorder: patching " + path_ + " failed: " + std::strerror(errno);
-      ::close(fd_);
-      fd_ = -1;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
-bool Recorder::patch_frames(std::uint64_t frames) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%llu", static_cast<unsigned long long>(frames));
-  return patch(frames_offset_, text, kFramesFieldWidth);
-}
-
-bool Recorder::patch_frame_time(double frame_time) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*g", 9, frame_time);
-  return patch(frame_time_offset_, text, kFrameTimeFieldWidth);
+  return first_ns_ != 0 ? static_cast<double>(last_ns_ - first_ns_) * 1e-9 : 0.0;
 }
 
 }  // namespace mocap

@@ -76,13 +76,6 @@ std::optional<ClientConfig> parse_endpoint(std::string_view text, ClientConfig b
 
 namespace {
 
-template <std::size_t N>
-void set_text(FixedText<N>& dst, std::string_view src) {
-  const std::size_t n = std::min(src.size(), N - 1);
-  std::memcpy(dst.data(), src.data(), n);
-  dst[n] = '\0';
-}
-
 // Copies the used part of a frame only (the values array is 4 KiB, a frame often 720 B).
 void copy_frame(Frame& dst, const Frame& src) {
   dst.avatar_index = src.avatar_index;
@@ -143,11 +136,15 @@ struct StreamClient::Impl final : FrameSink {
   std::size_t window_head = 0, window_count = 0;
   std::chrono::steady_clock::time_point next_tick;
 
-  // Recording.
-  Recorder recorder;
-  std::optional<RecordRequest> record;  // requested and not stopped
-  bool record_failed = false;
-  bool record_started = false;  // the file is open (the layout was known)
+  // Recording: every avatar's frames go to the recorder, which writes on its own thread.
+  Recorder recorder{options.recorder};
+  std::string refused;  // why the last start_recording was refused (empty: it was not)
+
+  // UDP senders seen, and the one accepted (udp_from) once resolved.
+  udp::endpoint udp_sender;
+  std::array<udp::endpoint, ClientStatus::kMaxSenders> senders_seen{};
+  std::optional<asio::ip::address> udp_only;
+  std::int64_t bytes_at_last_frame = 0;
 
   // Shared with the consumer thread (lock-free).
   std::array<TripleBuffer<Frame>, kMaxAvatars> frames;
@@ -192,12 +189,12 @@ struct StreamClient::Impl final : FrameSink {
     const std::int64_t quiet_since = std::max(st.last_frame_ns, connected_ns);
     st.stalled = st.state == ConnectionState::Connected && quiet_since != 0 &&
                  static_cast<double>(now - quiet_since) * 1e-9 > options.stall_threshold_s;
-    RecorderStatus& r = st.recorder;
-    r.recording = recorder.recording();
-    r.waiting_for_layout = record.has_value() && !recorder.recording() && !record_failed;
-    r.frames_written = recorder.frames_written();
-    r.frames_flushed = recorder.frames_flushed();
-    r.elapsed_s = recorder.elapsed_s();
+    st.bytes_since_frame = st.total_bytes - static_cast<std::uint64_t>(bytes_at_last_frame);
+    const bool bytes_lately =
+        st.last_bytes_ns > quiet_since &&
+        static_cast<double>(now - st.last_bytes_ns) * 1e-9 <= options.stall_threshold_s;
+    st.stall = !st.stalled ? Stall::None : bytes_lately ? Stall::NoValidFrames : Stall::NoBytes;
+    fill_recorder_status();
     // Oldest first.
     st.arrival_count = arrival_count;
     const std::uint32_t start = (arrival_head + kArrivalHistory - arrival_count) % kArrivalHistory;
@@ -238,9 +235,6 @@ struct StreamClient::Impl final : FrameSink {
       late_threshold_ns = static_cast<std::int64_t>(*mid * 1.5e6);
     }
     recorder.flush_if_due(now);
-    // A recording that closed itself (a failed write) without stop_recording().
-    if (record && record_started && !record_failed && !recorder.recording())
-      record_error(recorder.error());
     publish_status();
   }
 
@@ -372,6 +366,14 @@ struct StreamClient::Impl final : FrameSink {
     if (ec)
       return set_state(ConnectionState::Error,
                        "UDP needs a local IP address to bind, not " + config.host);
+    udp_only.reset();
+    if (!config.udp_from.empty()) {
+      const auto only = asio::ip::make_address(config.udp_from, ec);
+      if (ec)
+        return set_state(ConnectionState::Error,
+                         "--udp-from needs an IP address, not " + config.udp_from);
+      udp_only = only;
+    }
     const udp::endpoint local(address, config.port);
     udp_socket.open(local.protocol(), ec);
     if (!ec) udp_socket.set_option(udp::socket::reuse_address(true), ec);
@@ -395,19 +397,37 @@ struct StreamClient::Impl final : FrameSink {
   }
 
   void read_udp(std::uint64_t gen) {
-    udp_socket.async_receive(asio::buffer(rx),
-                             [this, gen](const asio::error_code& ec, std::size_t n) {
-                               if (gen != generation) return;
-                               if (ec) {
-                                 if (ec == asio::error::operation_aborted) return;
-                                 // e.g. ICMP port unreachable echoes: keep listening
-                               } else {
-                                 received(n);
-                                 decoder->finish(*this);  // a datagram is whole frames
-                                 decoder->reset();
-                               }
-                               read_udp(gen);
-                             });
+    udp_socket.async_receive_from(asio::buffer(rx), udp_sender,
+                                  [this, gen](const asio::error_code& ec, std::size_t n) {
+                                    if (gen != generation) return;
+                                    if (ec) {
+                                      if (ec == asio::error::operation_aborted) return;
+                                      // e.g. ICMP port unreachable echoes: keep listening
+                                    } else if (accept_sender()) {
+                                      received(n);
+                                      decoder->finish(*this);  // a datagram is whole frames
+                                      decoder->reset();
+                                    }
+                                    read_udp(gen);
+                                  });
+  }
+
+  // Notes the datagram's sender among those seen; false when udp_from refuses it.
+  bool accept_sender() {
+    const asio::ip::address from = udp_sender.address();
+    if (udp_only && from != *udp_only) {
+      ++st.udp_refused;
+      return false;
+    }
+    for (std::uint32_t i = 0; i < st.udp_sender_count; ++i)
+      if (senders_seen[i] == udp_sender) return true;
+    if (st.udp_sender_count < ClientStatus::kMaxSenders) {  // a new one: words once
+      senders_seen[st.udp_sender_count] = udp_sender;
+      set_text(st.udp_senders[st.udp_sender_count++],
+               from.to_string() + ":" + std::to_string(udp_sender.port()));
+      publish_status();
+    }
+    return true;
   }
 
   void disconnect() {
@@ -421,6 +441,7 @@ struct StreamClient::Impl final : FrameSink {
 
   void received(std::size_t n) {
     rx_time_ns = steady_now_ns();
+    st.last_bytes_ns = rx_time_ns;
     st.total_bytes += n;
     decoder->feed(std::span<const std::uint8_t>(rx.data(), n), *this);
   }
@@ -472,70 +493,48 @@ struct StreamClient::Impl final : FrameSink {
       ++st.dropped_avatars;
     }
 
-    if (record && avatar == record->avatar) record_frame(out);
+    bytes_at_last_frame = static_cast<std::int64_t>(st.total_bytes);
+    recorder.append(avatar, out.view(), rx_time_ns, f.text_values);
     if (options.tap) options.tap->on_frame(out);
     if (kept && frames[avatar].publish()) ++st.overwritten;
   }
 
   // ---- recording --------------------------------------------------------------------
 
-  void record_error(const std::string& why) {
-    set_text(st.recorder.error, why);
-    record_failed = true;
-    recorder.stop();
-    publish_status();
-  }
-
-  void record_frame(const Frame& f) {
-    if (record_failed) return;
-    if (!recorder.recording()) {
-      // The first frame tells the layout, hence the header.
-      const RecordRequest& r = *record;
-      Skeleton header;
-      if (r.generic_header && r.generic_header->values_per_frame == f.value_count) {
-        header = *r.generic_header;
-      } else if (auto layout = layout_for_value_count(f.value_count, r.variant, r.order)) {
-        header = neuron_skeleton(*layout);
-      } else {
-        return record_error("no BVH header for " + std::to_string(f.value_count) +
-                            " values a frame (load a matching header)");
-      }
-      double frame_time = r.frame_time;
-      if (!(frame_time > 0.0) && st.median_inter_arrival_ms > 0.5)
-        frame_time = snap_frame_time(st.median_inter_arrival_ms * 1e-3);
-      if (!recorder.start(r.path, header, frame_time)) return record_error(recorder.error());
-      record_started = true;
-      set_text(st.recorder.error, "");
-      publish_status();
+  void fill_recorder_status() {
+    RecorderStatus& r = st.recorder;
+    r.recording = recorder.recording();
+    r.waiting_for_layout = r.recording && recorder.take_count() == 0;
+    set_text(r.path, recorder.path());
+    r.frames_written = recorder.frames();
+    r.rejected = recorder.rejected();
+    r.elapsed_s = recorder.elapsed_s();
+    r.queued_bytes = recorder.queued_bytes();
+    r.queue_capacity_bytes = recorder.queue_capacity_bytes();
+    r.take_count = static_cast<std::uint32_t>(recorder.take_count());
+    r.frames_flushed = r.overflow = r.lost = 0;
+    r.finishing = false;
+    std::string error = !refused.empty() ? refused : recorder.error();
+    for (std::size_t i = 0; i < recorder.take_count(); ++i) {
+      TakeStatus& t = r.takes[i];
+      t = recorder.take_status(i);
+      r.frames_flushed += t.frames_on_disk;
+      r.overflow += t.overflow;
+      r.lost += t.lost;
+      r.finishing = r.finishing || (!t.open && !t.closed);
+      if (t.error[0] != '\0') error = t.error.data();
     }
-    if (!recorder.append(f.view(), f.receive_time_ns) && !recorder.error().empty())
-      record_error(recorder.error());
+    set_text(r.error, error);
   }
 
   void start_recording(RecordRequest r) {
-    stop_recording();
-    set_text(st.recorder.path, r.path);
-    set_text(st.recorder.error, "");
-    record = std::move(r);
-    record_failed = false;
-    record_started = false;
+    refused.clear();
+    if (!recorder.start(std::move(r))) refused = recorder.error();
     publish_status();
   }
 
-  // The sender's frame time: the median inter-arrival (robust to a pause or a reconnect
-  // in the middle of a recording) when known, else the recorder's mean interval.
-  double recording_frame_time() const {
-    if (record->frame_time > 0.0) return record->frame_time;
-    if (record->avatar == 0 && st.median_inter_arrival_ms > 0.5)
-      return snap_frame_time(st.median_inter_arrival_ms * 1e-3);
-    return 0.0;
-  }
-
   void stop_recording() {
-    if (record) {
-      recorder.stop(recording_frame_time());
-      record.reset();
-    }
+    recorder.stop();
     publish_status();
   }
 
@@ -558,8 +557,9 @@ StreamClient::StreamClient(Options options) : impl_(std::make_unique<Impl>(std::
 StreamClient::~StreamClient() {
   impl_->io.stop();
   if (impl_->thread.joinable()) impl_->thread.join();
-  // The thread is gone: finishing the recording here is safe (join orders it).
-  if (impl_->record) impl_->recorder.stop(impl_->recording_frame_time());
+  // The thread is gone: finishing the recording here is safe (join orders it); the
+  // recorder's destructor then waits until its writer has closed every take.
+  impl_->recorder.stop();
 }
 
 void StreamClient::connect(const ClientConfig& config) {

@@ -10,9 +10,10 @@
 #include <string_view>
 
 #include "stream/model/frame.h"
-#include "stream/net/frame_decoder.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/model/skeleton.h"
+#include "stream/net/frame_decoder.h"
+#include "stream/net/recorder.h"
 
 namespace mocap {
 
@@ -27,6 +28,8 @@ struct ClientConfig {
   Transport transport = Transport::Tcp;
   // 0: accept 180/186/354/360 values; otherwise only this count (a loaded generic header).
   std::size_t expected_values = 0;
+  // UDP: accept datagrams only from this address (empty: from anyone).
+  std::string udp_from;
 };
 
 // Parses "HOST:PORT", "HOST" or ":PORT" (missing parts keep `base`'s). nullopt if malformed.
@@ -38,9 +41,6 @@ std::string_view to_string(ConnectionState s);
 inline constexpr std::size_t kMaxAvatars = 8;
 inline constexpr std::size_t kArrivalHistory = 512;
 
-template <std::size_t N>
-using FixedText = std::array<char, N>;  // NUL-terminated, truncated to fit
-
 struct AvatarInfo {
   bool seen = false;
   FixedText<Frame::kMaxName + 1> name{};
@@ -48,14 +48,29 @@ struct AvatarInfo {
   std::uint32_t value_count = 0;
 };
 
+// The recording, all takes together and each take file.
 struct RecorderStatus {
   bool recording = false;
-  bool waiting_for_layout = false;  // requested, but no frame has told the layout yet
-  FixedText<256> path{};
-  std::uint64_t frames_written = 0;
-  std::uint64_t frames_flushed = 0;
+  bool waiting_for_layout = false;   // recording, but no frame has told a layout yet
+  bool finishing = false;            // stopped; the writer is still writing or closing
+  FixedText<256> path{};             // avatar 0's take, which names the others
+  std::uint64_t frames_written = 0;  // appended to some take (queued or on disk)
+  std::uint64_t frames_flushed = 0;  // on disk, counted in the files' "Frames:"
+  std::uint64_t rejected = 0;        // frames no take could hold (no header, too many takes)
+  std::uint64_t overflow = 0;        // frames refused because the write queue was full
+  std::uint64_t lost = 0;            // frames queued but not written (a write error)
+  std::uint64_t queued_bytes = 0, queue_capacity_bytes = 0;
   double elapsed_s = 0.0;
-  FixedText<160> error{};  // last failure (open, write, no header for the count)
+  FixedText<160> error{};  // the last failure (refused start, no header, create, write)
+  std::uint32_t take_count = 0;
+  std::array<TakeStatus, Recorder::kMaxTakes> takes{};
+};
+
+// Why a connected stream counts as stalled.
+enum class Stall : unsigned char {
+  None,
+  NoBytes,        // nothing arrived for Options::stall_threshold_s
+  NoValidFrames,  // bytes keep arriving, but none made a valid frame
 };
 
 // A snapshot of everything the UI shows, published by the network thread at ~10 Hz and on
@@ -91,8 +106,19 @@ struct ClientStatus {
   std::int64_t last_frame_ns = 0;    // steady clock of the last frame (0: none yet)
   double since_last_frame_s = -1.0;  // at publish time; -1: no frame yet
   // Connected, but no frame for longer than Options::stall_threshold_s (since the last
-  // frame, or since the connection if none came yet): the sender went quiet.
+  // frame, or since the connection if none came yet): the sender went quiet, or sends
+  // what is no frame (`stall` tells which; bytes_since_frame counts the latter).
   bool stalled = false;
+  Stall stall = Stall::None;
+  std::uint64_t bytes_since_frame = 0;
+  std::int64_t last_bytes_ns = 0;  // steady clock of the last bytes received
+
+  // UDP: the sender addresses seen ("192.168.1.20:7012"), and datagrams refused by
+  // ClientConfig::udp_from.
+  static constexpr std::size_t kMaxSenders = 4;
+  std::array<FixedText<64>, kMaxSenders> udp_senders{};
+  std::uint32_t udp_sender_count = 0;
+  std::uint64_t udp_refused = 0;
 
   RecorderStatus recorder{};
 
@@ -103,17 +129,6 @@ struct ClientStatus {
   double median_inter_arrival_ms = 0.0;
   std::uint64_t late_frames = 0;
   std::uint64_t missing_frames = 0;
-};
-
-// What and how to record: the header follows the stream's value count (a Neuron layout of
-// `variant`/`order` for 180/186/354/360; `generic_header` when its count matches).
-struct RecordRequest {
-  std::string path;
-  NeuronVariant variant = NeuronVariant::AxisNeuron;
-  EulerOrder order = EulerOrder::YXZ;
-  std::optional<Skeleton> generic_header;
-  std::uint32_t avatar = 0;  // one avatar per file
-  double frame_time = 0.0;   // 0: measured from the stream
 };
 
 class StreamClient {
@@ -129,6 +144,7 @@ class StreamClient {
     double backoff_max_s = 5.0;
     std::size_t read_buffer_bytes = 64 * 1024;
     double stall_threshold_s = 1.0;  // ClientStatus::stalled after this long without a frame
+    Recorder::Options recorder;      // flush interval, write queue bound, sync interval
   };
 
   StreamClient();
@@ -141,7 +157,10 @@ class StreamClient {
   void connect(const ClientConfig& config);  // (re)connect to a new endpoint
   void reconnect();                          // drop the connection, connect again now
   void disconnect();                         // Idle until connect()
+  // Starts recording every avatar (see Recorder); a refusal (an existing file without
+  // overwrite, a missing folder) shows in RecorderStatus::error.
   void start_recording(RecordRequest request);
+  // Closes every take; RecorderStatus::finishing until the writer has closed them.
   void stop_recording();
 
   // Consumer side, for ONE thread (the render thread): lock-free, no allocation.

@@ -15,8 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "stream/net/frame_encoder.h"
 #include "stream/model/neuron_skeleton.h"
+#include "stream/net/frame_encoder.h"
 
 namespace mocap {
 

@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
   if (record) {
     RecordRequest r;
     r.path = path.string();
+    r.overwrite = true;  // the benchmark's own file from an earlier run
     client.start_recording(r);
   }
   while (!probe.ready()) std::this_thread::sleep_for(std::chrono::milliseconds(1));

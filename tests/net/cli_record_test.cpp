@@ -98,3 +98,60 @@ TEST_CASE("mocap-viewer --headless with nobody sending keeps trying and exits 0"
   CHECK(out.find("retrying") != std::string::npos);
   CHECK(out.find("received 0 frames") != std::string::npos);
 }
+
+TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per take") {
+  if (!have_programs()) return;
+  const fs::path dir = mocap::test::output_dir() / "net" / "cli_exit";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string viewer = (app_dir() / "mocap-viewer").string();
+  int code = -1;
+
+  // Three avatars: three takes, each named in the summary; exit 0.
+  const fs::path take = dir / "take.bvh";
+  std::string out = run(viewer + " --headless --demo --demo-avatars 3 --record " + take.string() +
+                            " --duration 1.5 2>&1",
+                        code);
+  CAPTURE(out);
+  CHECK(code == 0);
+  for (const char* name : {"take.bvh", "take.avatar1.bvh", "take.avatar2.bvh"}) {
+    CAPTURE(name);
+    CHECK(out.find(std::string(" frames to ") + (dir / name).string()) != std::string::npos);
+    CHECK(read_bvh_file(dir / name).frame_count > 10);
+  }
+  const std::string before = [&] {
+    std::FILE* f = std::fopen(take.c_str(), "rb");
+    std::string s(4096, '\0');
+    s.resize(std::fread(s.data(), 1, s.size(), f));
+    std::fclose(f);
+    return s;
+  }();
+
+  // The same name again: refused before connecting, the take untouched; exit 1.
+  out = run(viewer + " --headless --demo --record " + take.string() + " --duration 0.5 2>&1", code);
+  CHECK(code == 1);
+  CHECK(out.find("exists; a take is never overwritten") != std::string::npos);
+  CHECK(read_bvh_file(take).frame_count > 10);
+  // With --overwrite it records again; exit 0.
+  out = run(
+      viewer + " --headless --demo --overwrite --record " + take.string() + " --duration 0.5 2>&1",
+      code);
+  CHECK(code == 0);
+
+  // A folder that does not exist: exit 1, said why.
+  out = run(viewer + " --headless --demo --record " + (dir / "nope" / "t.bvh").string() +
+                " --duration 0.3 2>&1",
+            code);
+  CHECK(code == 1);
+  CHECK(out.find("does not exist") != std::string::npos);
+
+  // Nobody sends: no valid frame, no file, no "recorded" line; exit 1.
+  const fs::path none = dir / "none.bvh";
+  out = run(viewer + " --headless --connect 127.0.0.1:1 --record " + none.string() +
+                " --duration 0.5 2>&1",
+            code);
+  CHECK(code == 1);
+  CHECK(out.find("no valid frame arrived; no file written") != std::string::npos);
+  CHECK(out.find("recorded ") == std::string::npos);
+  CHECK_FALSE(fs::exists(none));
+}

@@ -159,6 +159,7 @@ TEST_CASE("cut: the sender goes away mid-stream, retries back off and say why, i
   const auto rec_path = out_path("faults_cut.bvh");
   RecordRequest rr;
   rr.path = rec_path.string();
+  rr.overwrite = true;  // the test's own file from an earlier run
   rr.frame_time = 1.0 / 500;
   client.start_recording(rr);
   client.connect(co.config);
@@ -241,6 +242,7 @@ TEST_CASE("cut mid-frame (text): Truncated counted once, every whole frame recor
   const auto rec_path = out_path("faults_cut_text.bvh");
   RecordRequest rr;
   rr.path = rec_path.string();
+  rr.overwrite = true;  // the test's own file from an earlier run
   rr.frame_time = 0.01;
   client.start_recording(rr);
   client.connect(co.config);
@@ -292,6 +294,7 @@ TEST_CASE("stall: no bytes for MOCAP_STALL_SECONDS (default 30), stalled shown, 
   const auto rec_path = out_path("faults_stall.bvh");
   RecordRequest rr;
   rr.path = rec_path.string();
+  rr.overwrite = true;  // the test's own file from an earlier run
   rr.frame_time = 0.001;
   client.start_recording(rr);
   client.connect(co.config);
@@ -384,6 +387,7 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   const auto rec_path = out_path("faults_flood.bvh");
   RecordRequest rr;
   rr.path = rec_path.string();
+  rr.overwrite = true;  // the test's own file from an earlier run
   rr.frame_time = 1.0 / 120.0;
   // Same-run baseline: the render loop with nothing arriving, on this machine, now.
   RenderLoop loop(client, clip.skeleton);

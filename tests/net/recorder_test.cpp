@@ -1,17 +1,23 @@
-// The Recorder: lossless (read back bit-identical by the BVH reader), valid after stop,
-// recoverable after the process is killed; and recording a live stream through the client.
+// The Recorder and its writer thread: every avatar its own take, exact values (binary
+// bit-exact, text with the sender's decimals), never an overwrite, a layout change as a
+// new part, a slow disk that stalls nothing, a killed process that leaves takes at the
+// stream's rate; all through real loopback sockets and real files.
 #include <doctest/doctest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <asio.hpp>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "net_test_support.h"
 #include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/net/recorder.h"
 #include "stream/net/stream_server.h"
@@ -19,6 +25,7 @@
 
 using namespace mocap;
 using namespace mocap::test;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -26,210 +33,317 @@ bool same_bits(std::span<const float> a, std::span<const float> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-std::filesystem::path out_path(const std::string& name) {
-  std::filesystem::create_directories(output_dir() / "net");
-  return output_dir() / "net" / name;
+// A fresh folder of its own for each test: no earlier take is in the way.
+fs::path out_dir(const std::string& name) {
+  const fs::path d = output_dir() / "net" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
 }
 
-// Awkward floats: shortest round-trip must still give back the same bits.
-Clip awkward_clip(std::size_t values, std::size_t frames) {
-  Clip clip = make_synthetic_clip(values, frames, 1.0 / 120.0);
-  for (std::size_t i = 0; i < clip.values.size(); i += 97) {
-    const float specials[] = {1e-38f, -0.0f, 3.4e38f, 1.17549435e-38f, 0.1f, -123456.789f, 1e-45f};
-    clip.values[i] = specials[(i / 97) % 7];
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The motion lines of a take, as text.
+std::vector<std::string> motion_lines(const fs::path& p) {
+  std::istringstream in(slurp(p));
+  std::vector<std::string> lines;
+  std::string line;
+  bool motion = false;
+  while (std::getline(in, line)) {
+    if (motion) lines.push_back(line);
+    if (line.rfind("Frame Time:", 0) == 0) motion = true;
   }
-  return clip;
+  return lines;
+}
+
+bool wait_closed(StreamClient& client, double seconds = 30.0) {
+  return wait_status(
+      client,
+      [](const ClientStatus& s) {
+        return !s.recorder.recording && !s.recorder.finishing && s.recorder.take_count > 0;
+      },
+      seconds);
 }
 
 }  // namespace
 
-TEST_CASE("recorder: 2000 frames, stop, read back: same count, bit-identical values") {
-  for (std::size_t values : {180u, 354u}) {
-    CAPTURE(values);
-    const Clip clip = awkward_clip(values, 2000);
-    const auto path = out_path("recorder_" + std::to_string(values) + ".bvh");
-    Recorder rec;
-    REQUIRE(rec.start(path.string(), clip.skeleton, 0.0));
-    const std::int64_t t0 = 1'000'000'000;
-    for (std::size_t i = 0; i < clip.frame_count; ++i)
-      REQUIRE(rec.append(clip.frame(i), t0 + static_cast<std::int64_t>(i) * 8'333'333));
-    CHECK(!rec.append(std::vector<float>(values + 1, 0.0f), t0));  // wrong count
-    CHECK(rec.rejected() == 1);
-    rec.stop();
-    CHECK(!rec.recording());
-    const Clip back = read_bvh_file(path);  // strict: the count must be exact
-    REQUIRE(back.frame_count == 2000);
-    REQUIRE(back.skeleton.values_per_frame == values);
-    CHECK(back.frame_time == doctest::Approx(1.0 / 120.0));
-    CHECK(same_bits(back.values, clip.values));
-    CHECK(back.warnings.empty());
-  }
+TEST_CASE("take_path names avatars and parts after the first take") {
+  CHECK(take_path("d/take.bvh", 0, 1) == "d/take.bvh");
+  CHECK(take_path("d/take.bvh", 3, 1) == "d/take.avatar3.bvh");
+  CHECK(take_path("d/take.bvh", 0, 2) == "d/take.part2.bvh");
+  CHECK(take_path("d/take.bvh", 1, 3) == "d/take.avatar1.part3.bvh");
+  CHECK(take_path("take", 2, 1) == "take.avatar2.bvh");
 }
 
-TEST_CASE("recorder: the Frames count is patched at every flush, so the file is always valid") {
-  const Clip clip = make_synthetic_clip(180, 300, 1.0 / 60.0);
-  const auto path = out_path("recorder_flush.bvh");
-  Recorder rec;
-  REQUIRE(rec.start(path.string(), clip.skeleton, 1.0 / 60.0));
-  for (std::size_t i = 0; i < 100; ++i) rec.append(clip.frame(i), 0);
-  REQUIRE(rec.flush());
-  // Copy the file as a killed process would leave it: no stop(), no final patch.
-  const Clip mid = read_bvh_file(path);
-  CHECK(mid.frame_count == 100);
-  CHECK(same_bits(mid.values, std::span(clip.values).first(100 * 180)));
-  for (std::size_t i = 100; i < 300; ++i) rec.append(clip.frame(i), 0);
-  rec.stop();
-  CHECK(read_bvh_file(path).frame_count == 300);
-}
-
-TEST_CASE("recorder: a killed process leaves every frame up to the last flush recoverable") {
-  const Clip clip = awkward_clip(354, 1200);
-  const auto path = out_path("recorder_killed.bvh");
-  int pipe_fd[2];
-  REQUIRE(::pipe(pipe_fd) == 0);
-  const pid_t child = ::fork();
-  REQUIRE(child >= 0);
-  if (child == 0) {
-    ::close(pipe_fd[0]);
-    Recorder::Options ro;
-    ro.flush_bytes = 64 << 20;  // only the once-a-second flush
-    Recorder rec(ro);
-    if (!rec.start(path.string(), clip.skeleton, 0.0)) ::_exit(3);
-    // 120 Hz time stamps: the recorder flushes once a (stream) second.
-    for (std::size_t i = 0; i < 1000; ++i)
-      rec.append(clip.frame(i), 1'000'000'000 + static_cast<std::int64_t>(i) * 8'333'333);
-    const std::uint64_t flushed = rec.frames_flushed();
-    [[maybe_unused]] auto n = ::write(pipe_fd[1], &flushed, sizeof flushed);
-    ::raise(SIGKILL);  // no stop(), no destructor
-    ::_exit(4);
-  }
-  ::close(pipe_fd[1]);
-  std::uint64_t flushed = 0;
-  REQUIRE(::read(pipe_fd[0], &flushed, sizeof flushed) == static_cast<ssize_t>(sizeof flushed));
-  ::close(pipe_fd[0]);
-  int status = 0;
-  REQUIRE(::waitpid(child, &status, 0) == child);
-  REQUIRE(WIFSIGNALED(status));
-  CHECK(WTERMSIG(status) == SIGKILL);
-  CHECK(flushed >= 960);  // 8 flushes in 8.3 s of stream time
-  CHECK(flushed < 1000);  // and the tail was still buffered
-  BvhReadOptions recover;
-  recover.recover = true;
-  const Clip back = read_bvh_file(path, recover);
-  CHECK(back.frame_count >= flushed);
-  REQUIRE(back.frame_count <= 1000);
-  CHECK(same_bits(back.values, std::span(clip.values).first(back.frame_count * 354)));
-  // The count patched at the last flush is right, so even a strict reader accepts it.
-  CHECK(read_bvh_file(path).frame_count == flushed);
-}
-
-TEST_CASE("recording a live stream through the client: every frame, the stream's header") {
+TEST_CASE("several avatars, binary and text: each its own take, exact frame for frame") {
   for (WireFormat format : {WireFormat::BinaryCurrent, WireFormat::Text}) {
     CAPTURE(to_string(format));
-    const Clip clip = awkward_clip(354, 2000);
+    const fs::path dir = out_dir(std::string("avatars_") + std::string(to_string(format)));
+    const Clip clip = make_synthetic_clip(180, 600, 1.0 / 120.0);
     ServerOptions so;
     so.port = 0;
     so.format = format;
     so.unpaced = true;
     so.wait_for_client = true;
-    so.reference = true;  // 360 values on the wire
+    so.avatars = 3;
     StreamServer server(clip, so);
-    const auto path =
-        out_path(std::string("client_record_") + std::string(to_string(format)) + ".bvh");
-    StreamClient::Options o = client_options(0);
-    o.connect_on_start = false;
+    server.start();
+    StreamClient::Options o = client_options(server.port());
+    o.connect_on_start = false;  // recording before the first frame
     StreamClient client(o);
     RecordRequest r;
-    r.path = path.string();
+    r.path = (dir / "take.bvh").string();
     client.start_recording(r);
     REQUIRE(
         wait_status(client, [](const ClientStatus& s) { return s.recorder.waiting_for_layout; }));
-    server.start();
-    ClientConfig c;
-    c.port = server.port();
-    client.connect(c);
+    client.connect(o.config);
     REQUIRE(server.wait_done(30.0));
     REQUIRE(wait_status(
-        client, [](const ClientStatus& s) { return s.recorder.frames_written == 2000; }, 30.0));
+        client, [](const ClientStatus& s) { return s.recorder.frames_written == 1800; }, 30.0));
     client.stop_recording();
-    REQUIRE(wait_status(client, [](const ClientStatus& s) {
-      return !s.recorder.recording && !s.recorder.waiting_for_layout;
-    }));
-    const Clip back = read_bvh_file(path);
-    REQUIRE(back.frame_count == 2000);
-    REQUIRE(back.skeleton.values_per_frame == 360);
-    const auto match = recognize_neuron(back.skeleton);
-    REQUIRE(match.has_value());
-    CHECK(match->layout.reference);
-    CHECK(match->layout.displacement);
-    std::size_t bad = 0;
-    for (std::size_t i = 0; i < 2000; ++i)
-      if (!same_bits(back.frame(i).subspan(6), clip.frame(i))) ++bad;
-    CHECK(bad == 0);
-    CHECK(back.frame_time > 0.0);
+    REQUIRE(wait_closed(client));
+    const RecorderStatus rs = client.status().recorder;
+    REQUIRE(rs.take_count == 3);
+    for (std::uint32_t a = 0; a < 3; ++a) {
+      CAPTURE(a);
+      const TakeStatus& t = rs.takes[a];
+      CHECK(t.ok());
+      CHECK(t.frames_on_disk == 600);
+      const Clip back = read_bvh_file(take_path(r.path, a, 1));
+      REQUIRE(back.frame_count == 600);
+      const std::size_t shift = 600 * a / 3;
+      std::size_t bad = 0;
+      for (std::size_t i = 0; i < 600; ++i)
+        if (!same_bits(back.frame(i), clip.frame((i + shift) % 600))) ++bad;
+      CHECK(bad == 0);
+    }
   }
 }
 
-TEST_CASE("recording a count with no header is refused with a reason") {
-  const Clip clip = make_synthetic_clip(100, 20, 1.0 / 120.0);
+TEST_CASE("text values are recorded with the sender's own decimals") {
+  const fs::path dir = out_dir("decimals");
+  asio::io_context io;
+  asio::ip::tcp::acceptor acceptor(io, {asio::ip::make_address("127.0.0.1"), 0});
+  StreamClient client(client_options(acceptor.local_endpoint().port()));
+  RecordRequest r;
+  r.path = (dir / "take.bvh").string();
+  client.start_recording(r);
+  asio::ip::tcp::socket sender(io);
+  acceptor.accept(sender);
+  // 6-decimal values that float32 cannot hold (66.801407 -> 66.80141 as a float).
+  std::vector<std::string> sent;
+  for (int f = 0; f < 50; ++f) {
+    std::string values;
+    for (int i = 0; i < 180; ++i) {
+      char v[32];
+      std::snprintf(v, sizeof v, "%.6f", 66.801407 + f * 0.000013 - i * 1.000001);
+      if (i) values += ' ';
+      values += v;
+    }
+    sent.push_back(values);
+    write_text(sender, "0 Avatar00 " + values + " ||\n");
+  }
+  REQUIRE(
+      wait_status(client, [](const ClientStatus& s) { return s.recorder.frames_written == 50; }));
+  client.stop_recording();
+  REQUIRE(wait_closed(client));
+  const std::vector<std::string> lines = motion_lines(r.path);
+  REQUIRE(lines.size() == 50);
+  for (std::size_t f = 0; f < 50; ++f) CHECK(lines[f] == sent[f]);
+  CHECK(lines[0].rfind("66.801407 65.801406 ", 0) == 0);
+}
+
+TEST_CASE("an existing take is never overwritten without overwrite") {
+  const fs::path dir = out_dir("overwrite");
+  const fs::path path = dir / "take.bvh";
+  { std::ofstream(path) << "the first take\n"; }
+  RecordRequest r;
+  r.path = path.string();
+  Recorder rec;
+  CHECK_FALSE(rec.start(r));
+  CHECK(rec.error().find("exists; a take is never overwritten") != std::string::npos);
+  CHECK(slurp(path) == "the first take\n");
+  RecordRequest nowhere;
+  nowhere.path = (dir / "no-such-folder" / "t.bvh").string();
+  CHECK_FALSE(rec.start(nowhere));
+  CHECK(rec.error().find("does not exist") != std::string::npos);
+
+  // An avatar's file in the way is refused when that avatar's first frame comes.
+  { std::ofstream(dir / "other.avatar1.bvh") << "keep me\n"; }
+  RecordRequest o;
+  o.path = (dir / "other.bvh").string();
+  REQUIRE(rec.start(o));
+  const std::vector<float> v(180, 1.0f);
+  rec.append(0, v, 1'000'000'000);
+  rec.append(1, v, 1'000'000'000);
+  rec.stop();
+  rec.wait();
+  REQUIRE(rec.take_count() == 2);
+  CHECK(rec.take_status(0).ok());
+  CHECK_FALSE(rec.take_status(1).ok());
+  CHECK(std::string(rec.take_status(1).error.data()).find("File exists") != std::string::npos);
+  CHECK(slurp(dir / "other.avatar1.bvh") == "keep me\n");
+
+  r.overwrite = true;
+  REQUIRE(rec.start(r));
+  rec.append(0, v, 1'000'000'000);
+  rec.stop();
+  rec.wait();
+  CHECK(rec.take_status(0).ok());
+  CHECK(read_bvh_file(path).frame_count == 1);
+}
+
+TEST_CASE("a layout change mid-take closes the take and opens take.part2.bvh") {
+  const fs::path dir = out_dir("layout");
+  RecordRequest r;
+  r.path = (dir / "take.bvh").string();
+  Recorder rec;
+  REQUIRE(rec.start(r));
+  const Clip a = make_synthetic_clip(180, 30, 1.0 / 120.0);
+  const Clip b = make_synthetic_clip(354, 20, 1.0 / 120.0);
+  std::int64_t t = 1'000'000'000;
+  for (std::size_t i = 0; i < 30; ++i) rec.append(0, a.frame(i), t += 8'333'333);
+  for (std::size_t i = 0; i < 20; ++i) rec.append(0, b.frame(i), t += 8'333'333);
+  rec.append(0, std::vector<float>(100, 0.0f), t += 8'333'333);  // no header: rejected
+  rec.stop();
+  rec.wait();
+  CHECK(rec.rejected() == 1);
+  CHECK(rec.error().find("no BVH header for 100 values") != std::string::npos);
+  REQUIRE(rec.take_count() == 2);
+  CHECK(rec.take_status(0).ok());
+  CHECK(rec.take_status(1).ok());
+  CHECK(rec.take_status(1).part == 2);
+  const Clip back_a = read_bvh_file(r.path);
+  const Clip back_b = read_bvh_file(dir / "take.part2.bvh");
+  CHECK(same_bits(back_a.values, a.values));
+  CHECK(same_bits(back_b.values, b.values));
+  CHECK(back_b.skeleton.values_per_frame == 354);
+  CHECK(back_a.frame_time == doctest::Approx(1.0 / 120.0));
+}
+
+TEST_CASE("a slow disk stalls neither socket reads nor the render hand-off, nothing is lost") {
+  const fs::path dir = out_dir("slow_writer");
+  const Clip clip = make_synthetic_clip(354, 240, 1.0 / 120.0);
   ServerOptions so;
   so.port = 0;
+  so.format = WireFormat::BinaryCurrent;
+  so.rate_hz = 120;
+  so.wait_for_client = true;
+  so.avatars = 2;
+  so.frames = 360;  // 3 s
   so.loop = true;
-  so.rate_hz = 1000;
   StreamServer server(clip, so);
   server.start();
   StreamClient::Options o = client_options(server.port());
-  o.config.expected_values = 100;
+  o.recorder.flush_interval_s = 0.1;
+  o.recorder.writer.block_bytes = 8192;        // a block every 2 frames
+  o.recorder.writer.delay_per_block_s = 0.05;  // and 50 ms a block: far slower than 120 Hz
+  o.connect_on_start = false;                  // recording before the first frame
   StreamClient client(o);
   RecordRequest r;
-  r.path = out_path("refused.bvh").string();
+  r.path = (dir / "take.bvh").string();
   client.start_recording(r);
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.recorder.error[0] != '\0'; }));
-  CHECK(std::string(client.status().recorder.error.data()).find("100 values") != std::string::npos);
-  // With the loaded header it records.
-  RecordRequest g;
-  g.path = out_path("generic.bvh").string();
-  g.generic_header = clip.skeleton;
-  client.start_recording(g);
-  REQUIRE(
-      wait_status(client, [](const ClientStatus& s) { return s.recorder.frames_written >= 20; }));
+  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.recorder.waiting_for_layout; }));
+  client.connect(o.config);
+  // The render thread's view: new frames keep coming at the stream's pace.
+  std::size_t taken = 0;
+  const auto start = std::chrono::steady_clock::now();
+  std::uint64_t max_queued = 0;
+  while (std::chrono::steady_clock::now() - start < std::chrono::seconds(6) &&
+         client.status().total_frames < 720) {
+    taken += client.take_frame(0);
+    max_queued = std::max(max_queued, client.status().recorder.queued_bytes);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  const ClientStatus during = client.status();
+  CHECK(during.total_frames == 720);  // every frame read off the socket on time
+  CHECK(taken > 200);                 // and handed to the renderer
+  CHECK(max_queued > 100000);         // while the writer fell behind
+  CHECK(during.recorder.frames_flushed < during.recorder.frames_written);
+  MESSAGE("frames taken " << taken << ", most queued " << max_queued << " bytes, on disk "
+                          << during.recorder.frames_flushed << " of "
+                          << during.recorder.frames_written);
   client.stop_recording();
-  REQUIRE(wait_status(client, [](const ClientStatus& s) {
-    return !s.recorder.recording && !s.recorder.waiting_for_layout;
-  }));
-  const std::uint64_t written = client.status().recorder.frames_written;
-  const Clip back = read_bvh_file(g.path);
-  CHECK(back.frame_count == written);
-  CHECK(back.skeleton.values_per_frame == 100);
+  REQUIRE(wait_closed(client, 120.0));
+  const RecorderStatus rs = client.status().recorder;
+  REQUIRE(rs.take_count == 2);
+  CHECK(rs.takes[0].ok());
+  CHECK(rs.takes[1].ok());
+  CHECK(read_bvh_file(r.path).frame_count == 360);
 }
 
-TEST_CASE("recording to a full disk or a missing folder fails with a reason - the stream goes on") {
-  const Clip clip = make_synthetic_clip(180, 20, 1.0 / 120.0);
-  ServerOptions so;
-  so.port = 0;
-  so.loop = true;
-  so.rate_hz = 1000;
-  StreamServer server(clip, so);
-  server.start();
-  StreamClient client(client_options(server.port()));
-  for (const char* path : {"/dev/full", "/nonexistent-folder/x.bvh"}) {
-    CAPTURE(path);
+TEST_CASE("a full write queue refuses frames and counts them") {
+  const fs::path dir = out_dir("overflow");
+  Recorder::Options ro;
+  ro.writer.block_bytes = 4096;
+  ro.writer.queue_bytes = 4 * 4096;
+  ro.writer.delay_per_block_s = 0.2;
+  Recorder rec(ro);
+  RecordRequest r;
+  r.path = (dir / "take.bvh").string();
+  REQUIRE(rec.start(r));
+  const Clip clip = make_synthetic_clip(180, 200, 1.0 / 120.0);
+  for (std::size_t i = 0; i < 200; ++i) rec.append(0, clip.frame(i), 0);
+  const TakeStatus t = rec.take_status(0);
+  CHECK(t.overflow > 0);
+  CHECK(t.frames + t.overflow == 200);
+  rec.stop();
+  rec.wait();
+  CHECK_FALSE(rec.take_status(0).ok());
+  CHECK(read_bvh_file(r.path).frame_count == t.frames);
+}
+
+TEST_CASE("the default write queue holds 60 s of 8 avatars at 120 Hz") {
+  const Clip clip = make_synthetic_clip(360, 1, 1.0 / 120.0);
+  std::string line;
+  append_motion_line(clip.frame(0), line);
+  const TakeWriter::Options w;
+  CHECK(w.queue_bytes >= std::uint64_t{60} * 8 * 120 * line.size());
+  MESSAGE("a 360-value line is " << line.size() << " bytes; the queue holds "
+                                 << w.queue_bytes / (8 * 120 * line.size()) << " s of 8 avatars");
+}
+
+TEST_CASE("a 120 Hz take killed with SIGKILL reads back at the stream's rate") {
+  const fs::path dir = out_dir("killed");
+  const Clip clip = make_synthetic_clip(180, 1200, 1.0 / 120.0);
+  const std::string path = (dir / "take.bvh").string();
+  const pid_t child = ::fork();  // sender and recorder both in the child, which is killed
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ServerOptions so;
+    so.port = 0;
+    so.format = WireFormat::BinaryCurrent;
+    so.rate_hz = 120;
+    so.loop = true;
+    StreamServer server(clip, so);
+    server.start();
+    StreamClient client(client_options(server.port()));
     RecordRequest r;
     r.path = path;
     client.start_recording(r);
-    // (The snapshot may still show the previous path's error for a moment.)
-    REQUIRE(wait_status(client, [&](const ClientStatus& s) {
-      return std::string(s.recorder.error.data()).find(path) != std::string::npos;
-    }));
-    const ClientStatus s = client.status();
-    CHECK(!s.recorder.recording);
-    MESSAGE(std::string(s.recorder.error.data()));
-    const std::uint64_t frames = s.total_frames;
-    CHECK(wait_status(client, [&](const ClientStatus& t) { return t.total_frames > frames + 10; }));
-    client.stop_recording();
+    std::this_thread::sleep_for(std::chrono::seconds(60));
+    ::_exit(4);
   }
-  // A direct Recorder on /dev/full: the header write already fails.
-  Recorder rec;
-  CHECK(!rec.start("/dev/full", clip.skeleton, 0.0));
-  CHECK(rec.error().find("No space") != std::string::npos);
+  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  REQUIRE(WIFSIGNALED(status));
+  BvhReadOptions recover;
+  recover.recover = true;
+  const Clip back = read_bvh_file(path, recover);
+  MESSAGE("after SIGKILL: " << back.frame_count << " frames, frame time " << back.frame_time);
+  CHECK(back.frame_count >= 120);
+  CHECK(std::fabs(back.frame_time * 120.0 - 1.0) < 0.02);
+  // The frames are the sender's, in order, from wherever the take began.
+  std::size_t start = 0;
+  while (start < 1200 && !same_bits(back.frame(0), clip.frame(start))) ++start;
+  REQUIRE(start < 1200);
+  std::size_t bad = 0;
+  for (std::size_t i = 0; i < back.frame_count; ++i)
+    if (!same_bits(back.frame(i), clip.frame((start + i) % 1200))) ++bad;
+  CHECK(bad == 0);
 }

@@ -85,6 +85,7 @@ TEST_CASE("1000 Hz for MOCAP_SOAK_SECONDS: no frame lost, no error, flat memory"
   StreamClient client(co);
   RecordRequest rr;
   rr.path = path.string();
+  rr.overwrite = true;  // the test's own file from an earlier run
   rr.frame_time = 0.001;
   client.start_recording(rr);
   client.connect(co.config);
