@@ -22,7 +22,7 @@ target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_app_demo mocap_app
 if(MOCAP_BUILD_VIEWER)
   # The window session's logic (playback, background opens, settings) and the live wiring,
   # shared with the tests.
-  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp live_source.cpp)
+  add_library(mocap_app STATIC playback_source.cpp session_settings.cpp live_source.cpp session.cpp)
   target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo mocap_app_settings
                                          Threads::Threads PRIVATE mocap_warnings)

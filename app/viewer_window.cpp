@@ -1,7 +1,8 @@
 // mocap-viewer's run_viewer: the interactive window, or --headless --screenshot through
-// OSMesa. Maps settings.ini and the command line onto ViewerSettings, loads FILE (or the
-// Neuron T-pose), runs the frame loop (playback, background opens) and acts on the viewer's
-// requests; saves the settings when the window closes.
+// OSMesa. Maps settings.ini and the command line onto ViewerSettings, makes the Session
+// (the scene and its sources) and the Viewer, and runs the flat frame loop: the session
+// updates, the viewer draws, the session applies the viewer's requests; saves the settings
+// when the window closes.
 #include "app/viewer_options.h"
 
 #ifndef MOCAP_HAVE_VIEWER
@@ -21,11 +22,8 @@ int run_viewer(const ViewerOptions&) {
 #include <filesystem>
 #include <string>
 
-#include "app/live_source.h"
-#include "app/playback_source.h"
+#include "app/session.h"
 #include "app/session_settings.h"
-#include "stream/bvh/bvh_reader.h"
-#include "stream/model/neuron_skeleton.h"
 #include "app/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
@@ -75,49 +73,65 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
   return true;
 }
 
-// A bone by name (exact, then case-insensitive) or by stream index (Neuron row) / joint index.
-int find_bone(const viewer::Avatar& av, const std::string& text) {
-  int number = -1;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), number);
-  if (ec == std::errc() && end == text.data() + text.size()) {
-    if (number < 0 || static_cast<std::size_t>(number) >= av.row_count()) return -1;
-    return av.joint_of_row(static_cast<std::size_t>(number));
+// The renderer of this run: OSMesa for --headless, else a window. nullptr after printing
+// why not.
+std::unique_ptr<viewer::RenderBackend> make_backend(const ViewerOptions& o) {
+  std::string error;
+  if (o.headless) {
+    auto backend = viewer::make_offscreen_backend(o.width, o.height, error);
+    if (!backend)
+      std::fprintf(stderr, "mocap-viewer: offscreen rendering failed: %s\n", error.c_str());
+    return backend;
   }
-  if (const int j = av.skeleton.find(text); j >= 0) return j;
-  auto lower = [](std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-    return s;
-  };
-  const std::string wanted = lower(text);
-  for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j)
-    if (lower(av.skeleton.joints[j].name) == wanted || lower(av.joints[j].short_name) == wanted)
-      return static_cast<int>(j);
-  return -1;
+  auto backend = viewer::make_window_backend(o.width, o.height, "mocap-viewer", error);
+  if (!backend)
+    std::fprintf(stderr,
+                 "mocap-viewer: cannot open a window: %s; use --headless --screenshot OUT.png "
+                 "to render offscreen\n",
+                 error.c_str());
+  return backend;
 }
 
-// The live source of this run: --connect / --demo connect at once; a window always has
-// one (its Connection panel connects on request); a plain screenshot has none.
-std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string& error) {
-  if (!o.demo && o.connect.empty() && !o.screenshot.empty()) return nullptr;
-  LiveOptions options;
-  if (o.udp) options.config.transport = Transport::Udp;
-  if (!o.connect.empty()) {
-    const auto parsed = parse_endpoint(o.connect, options.config);
-    if (!parsed) {
-      error = "--connect expects HOST:PORT, got '" + o.connect + "'";
-      return nullptr;
-    }
-    options.config = *parsed;
+// --headless --screenshot: the first live frames, then three frames (ImGui tables settle
+// on their second), the third written as a PNG.
+int write_screenshot(Session& session, viewer::Viewer& view, const ViewerOptions& o) {
+  if (const int rc = session.wait_for_live(o, view.settings())) return rc;
+  for (int i = 0; i < 3; ++i) {
+    if (LiveSource* live = session.live())
+      live->update(session.scene(), view.settings(), session.connection());
+    if (i) session.step_playback(1.0 / 60.0);  // --play: the fixed clock moves it
+    view.frame(session.scene(), session.connection(), 1.0f / 60.0f);
   }
-  options.connect_on_start = o.demo || !o.connect.empty();
-  options.demo_avatars = o.demo ? o.demo_avatars : 0;
-  options.health.freeze_seconds = o.health_frozen_s;
-  options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
-  try {
-    return std::make_unique<LiveSource>(options);
-  } catch (const std::exception& e) {
-    error = std::string("cannot start the demo sender: ") + e.what();
-    return nullptr;
+  std::vector<unsigned char> rgba;
+  glm::ivec2 size;
+  view.read_pixels(rgba, size);
+  std::string error;
+  if (!viewer::write_png(o.screenshot, rgba, size, error)) {
+    std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("wrote %s (%dx%d)\n", o.screenshot.c_str(), size.x, size.y);
+  return 0;
+}
+
+// The window's frame loop: the session's sources, the viewer's frame, the viewer's
+// requests. --duration S closes the window by itself (smoke tests of the window path).
+void run_window(Session& session, viewer::Viewer& view, double duration) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
+  const auto start = Clock::now();
+  auto last = start;
+  for (;;) {
+    const auto now = Clock::now();
+    if (duration > 0 && seconds(now - start) >= duration) break;
+    const double dt = seconds(now - last);
+    last = now;
+    if (session.update(dt, view.settings()))
+      view.apply_camera_preset(view.settings().camera, session.scene());
+    const viewer::UiRequests& req =
+        view.frame(session.scene(), session.connection(), static_cast<float>(dt));
+    if (req.quit) break;
+    session.apply(req, view.settings());
   }
 }
 
@@ -155,219 +169,21 @@ int run_viewer(const ViewerOptions& command_line) {
                                         ec);
   }
 
-  viewer::Scene scene;
-  scene.avatars.emplace_back();
-  viewer::Avatar& avatar = scene.avatars.back();
-  PlaybackSource playback;
-  if (!o.file.empty()) {
-    Clip clip;
-    try {
-      clip = read_bvh_file(o.file, BvhReadOptions{});
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", e.what());
-      return 1;
-    }
-    install_clip(scene, playback, std::move(clip), o.file);
-    if (!apply_start_options(playback, o, o.screenshot.empty(), error)) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
-      return 2;
-    }
-    playback.update_avatar(scene.avatars[0]);
-    playback.describe(scene);
-    if (settings_path) add_recent_file(user, std::filesystem::absolute(o.file).string());
-  } else {
-    avatar.name = "T-pose";
-    avatar.set_skeleton(
-        neuron_skeleton(StreamLayout{settings.variant, false, false, settings.order}));
-    scene.source = "T-pose (" + std::string(to_string(settings.variant)) + ", no data)";
-  }
-  settings.recent_files = user.recent_files;
-  if (!o.select.empty()) {
-    scene.selected_joint = find_bone(scene.avatars[0], o.select);
-    if (scene.selected_joint < 0) {
-      std::fprintf(stderr, "mocap-viewer: --select %s: no such bone (name or stream index)\n",
-                   o.select.c_str());
-      return 2;
-    }
-  }
-  scene.trail.trail.set_length(o.trail_seconds);
-  if (!o.trail.empty()) {
-    scene.trail.joint = find_bone(scene.avatars[0], o.trail);
-    if (scene.trail.joint < 0) {
-      std::fprintf(stderr, "mocap-viewer: --trail %s: no such joint (name or stream index)\n",
-                   o.trail.c_str());
-      return 2;
-    }
-    playback.prime_trail(scene);
-  }
-
-  std::unique_ptr<viewer::RenderBackend> backend;
-  if (o.headless) {
-    backend = viewer::make_offscreen_backend(o.width, o.height, error);
-    if (!backend) {
-      std::fprintf(stderr, "mocap-viewer: offscreen rendering failed: %s\n", error.c_str());
-      return 1;
-    }
-  } else {
-    backend = viewer::make_window_backend(o.width, o.height, "mocap-viewer", error);
-    if (!backend) {
-      std::fprintf(stderr,
-                   "mocap-viewer: cannot open a window: %s; use --headless --screenshot OUT.png "
-                   "to render offscreen\n",
-                   error.c_str());
-      return 1;
-    }
-  }
+  Session session(settings_path, user);
+  if (const int rc = session.open_start_scene(o, settings)) return rc;
+  std::unique_ptr<viewer::RenderBackend> backend = make_backend(o);
+  if (!backend) return 1;
   viewer::Viewer view(*backend, settings);
   if (!view.init(error)) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 1;
   }
-  if (scene.selected_joint >= 0) view.select(scene, 0, scene.selected_joint);
-  viewer::ConnectionView connection;  // without a live source: shows "disconnected"
-  std::unique_ptr<LiveSource> live = make_live_source(o, error);
-  if (!live && !error.empty()) {
-    std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
-    return 2;
-  }
-  if (live && !o.record.empty()) {  // --record OUT.bvh in a window: record from the start
-    viewer::UiRequests record;
-    record.record_start = true;
-    record.record_path = o.record;
-    live->handle(record, view.settings());
-  }
-  apply_settings_to_connection(user, connection);
-
-  // One frame of file playback: the clock, avatar 0's pose, the timeline and the trail.
-  auto step_playback = [&](double dt) {
-    if (!playback.has_clip() || (live && live->drives_scene())) return;
-    playback.advance(dt);
-    playback.update_avatar(scene.avatars[0]);
-    playback.describe(scene);
-    scene.record_live_samples(playback.clock().time());
-  };
-
-  if (!o.screenshot.empty()) {
-    if (live) {
-      // The first live frames (and --duration S more of the stream), then the picture.
-      const double timeout = 5.0 + std::max(0.0, o.duration);
-      if (!live->wait_for_frames(scene, view.settings(), connection, std::max(0.0, o.duration),
-                                 timeout)) {
-        const ClientStatus& s = live->client().status();
-        std::fprintf(stderr, "mocap-viewer: no live frames from %s within %.0f s (%s%s%s)\n",
-                     live->source_text().c_str(), timeout, std::string(to_string(s.state)).c_str(),
-                     s.reason[0] ? ": " : "", s.reason.data());
-        return 1;
-      }
-    }
-    // ImGui tables settle on their second frame: render three, then read the third.
-    for (int i = 0; i < 3; ++i) {
-      if (live) live->update(scene, view.settings(), connection);
-      if (i) step_playback(1.0 / 60.0);  // --play: the fixed clock moves it
-      view.frame(scene, connection, 1.0f / 60.0f);
-    }
-    std::vector<unsigned char> rgba;
-    glm::ivec2 size;
-    view.read_pixels(rgba, size);
-    if (!viewer::write_png(o.screenshot, rgba, size, error)) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
-      return 1;
-    }
-    std::printf("wrote %s (%dx%d)\n", o.screenshot.c_str(), size.x, size.y);
-    return 0;
-  }
-
-  BackgroundLoad loader;
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  auto last = start;
-  std::size_t framed_avatars = scene.avatars.size();
-  bool framed_side_by_side = view.settings().avatars_side_by_side;
-  for (;;) {
-    const auto now = Clock::now();
-    // --duration S: close the window by itself (smoke tests of the window path).
-    if (o.duration > 0 && std::chrono::duration<double>(now - start).count() >= o.duration) break;
-    const double dt = std::chrono::duration<double>(now - last).count();
-    last = now;
-    // A file opening in the background: progress now, the clip when it is done.
-    scene.file.loading = loader.active();
-    scene.file.progress = static_cast<float>(loader.progress());
-    std::optional<Clip> loaded;
-    if (std::string load_error; loader.poll(loaded, load_error)) {
-      scene.file.loading = false;
-      const std::string path = loader.path().string();
-      if (loaded) {
-        for (const std::string& w : loaded->warnings)
-          std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), w.c_str());
-        install_clip(scene, playback, std::move(*loaded), path);
-        if (live) live->release_scene();  // the file now drives the scene
-        playback.clock().play();
-        add_recent_file(user, std::filesystem::absolute(path).string());
-        view.settings().recent_files = user.recent_files;
-        scene.file.message = "opened " + path;
-        if (scene.trail.joint >= 0) playback.prime_trail(scene);
-      } else if (load_error == "cancelled") {
-        scene.file.message = "cancelled opening " + path;
-      } else {
-        scene.file.error = load_error;
-        ++scene.file.error_serial;
-        std::fprintf(stderr, "mocap-viewer: %s\n", load_error.c_str());
-      }
-    }
-    step_playback(dt);
-    if (live) {
-      // New live frames: the curves and the trail follow them (at their receive time).
-      if (live->update(scene, view.settings(), connection) > 0)
-        scene.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
-      // More avatars (or another arrangement): frame them all again.
-      if (scene.avatars.size() != framed_avatars ||
-          view.settings().avatars_side_by_side != framed_side_by_side) {
-        framed_avatars = scene.avatars.size();
-        framed_side_by_side = view.settings().avatars_side_by_side;
-        if (framed_avatars > 1) view.apply_camera_preset(view.settings().camera, scene);
-      }
-    }
-    const viewer::UiRequests& req = view.frame(scene, connection, static_cast<float>(dt));
-    if (req.quit) break;
-    if (live) live->handle(req, view.settings());
-    // "Open take" (the recording just stopped) opens like File > Open.
-    const std::optional<std::string>& open_path = req.open_take ? req.open_take : req.open_path;
-    if (playback.apply(req)) {
-      playback.update_avatar(scene.avatars[0]);
-      playback.describe(scene);
-      if (scene.trail.joint >= 0) playback.prime_trail(scene);
-    }
-    if (open_path) {
-      loader.start(*open_path);
-      scene.file.loading = true;
-      scene.file.loading_path = *open_path;
-      scene.file.progress = 0.0f;
-    }
-    if (req.cancel_load) loader.cancel();
-    if (req.export_csv) export_csv(scene, playback, *req.export_csv, scene.file.message);
-    if (req.trail_joint) {
-      scene.trail.avatar = scene.selected_avatar;
-      scene.trail.joint = *req.trail_joint;
-      playback.prime_trail(scene);
-    }
-    if (req.trail_seconds) scene.trail.trail.set_length(*req.trail_seconds);
-    if (req.host) connection.host = *req.host;
-    if (req.port) connection.port = *req.port;
-    if (req.udp) connection.udp = *req.udp;
-    if ((req.order || req.variant) && !playback.has_clip() && !(live && live->drives_scene())) {
-      // The T-pose stands for the live layout: rebuild it with the new names / order.
-      const auto& s = view.settings();
-      scene.avatars[0].set_skeleton(
-          neuron_skeleton(StreamLayout{s.variant, false, false, s.order}));
-      scene.source = "T-pose (" + std::string(to_string(s.variant)) + ", no data)";
-      scene.selected_joint = -1;
-    }
-  }
-  if (settings_path) {
-    const Settings saved = settings_from_session(user, view.settings(), playback, connection);
-    if (std::string save_error; !save_settings(saved, *settings_path, &save_error))
-      std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
-  }
+  if (session.scene().selected_joint >= 0)
+    view.select(session.scene(), 0, session.scene().selected_joint);
+  if (const int rc = session.start_live(o, view.settings())) return rc;
+  if (!o.screenshot.empty()) return write_screenshot(session, view, o);
+  run_window(session, view, o.duration);
+  session.save(view.settings());
   return 0;
 }
 

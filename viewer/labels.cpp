@@ -1,4 +1,4 @@
-// The label overlay: sensor ID / bone ID / name beside each joint, projected every frame and
+// AvatarLayer's labels: sensor ID / bone ID / name beside each joint, projected every frame and
 // placed greedily so labels do not pile up (try offsets around the joint, then farther ones
 // with a leader line, else skip).
 #include <imgui.h>
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <glm/vec4.hpp>
 
-#include "viewer/viewer.h"
+#include "viewer/avatar_layer.h"
 
 namespace mocap::viewer {
 namespace {
@@ -31,11 +31,8 @@ ImU32 label_colour(Side side, bool selected) {
 
 }  // namespace
 
-void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
-  if (settings_.overlay == OverlayMode::None) return;
-  label_items_.clear();
-  placed_rects_.clear();
-
+void AvatarLayer::collect_labels(const Scene& scene, const ViewerSettings& settings,
+                                 const glm::mat4& view_proj, const glm::vec4& v) {
   for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
     const Avatar& av = scene.avatars[a];
     for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j) {
@@ -43,13 +40,12 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
       if (ji.hidden) continue;
       const glm::vec4 clip = view_proj * glm::vec4(av.joint_position(j), 1.0f);
       if (clip.w <= 1e-4f) continue;
-      const glm::vec4& v = view_rect_;
       const ImVec2 p(v.x + (clip.x / clip.w * 0.5f + 0.5f) * v.z,
                      v.y + (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * v.w);
       if (p.x < v.x || p.y < v.y || p.x > v.x + v.z || p.y > v.y + v.w) continue;
       // Every joint on screen keeps a small keep-out square, so no label hides a joint.
       placed_rects_.push_back(ImVec4(p.x - 3, p.y - 3, p.x + 3, p.y + 3));
-      if (ji.finger ? !settings_.overlay_hands : !settings_.overlay_body) continue;
+      if (ji.finger ? !settings.overlay_hands : !settings.overlay_body) continue;
       const bool selected = static_cast<int>(a) == scene.selected_avatar &&
                             static_cast<int>(j) == scene.selected_joint;
       LabelItem item{p,
@@ -58,7 +54,7 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
                      selected ? 0 : 1,
                      false,
                      static_cast<int>(label_items_.size())};
-      switch (settings_.overlay) {
+      switch (settings.overlay) {
         case OverlayMode::Sensor:
           item.text = ji.sensor_label.c_str();
           if (!ji.sensor_id) {  // no sensor on this bone: a grey ring, no text
@@ -82,19 +78,70 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
         case OverlayMode::None:
           break;
       }
-      if (settings_.overlay == OverlayMode::Name && av.neuron)
+      if (settings.overlay == OverlayMode::Name && av.neuron)
         item.text = av.skeleton.joints[j].name.c_str();
       label_items_.push_back(item);
     }
   }
+}
+
+void AvatarLayer::place_label(const LabelItem& item, const glm::vec4& v, ImDrawList* draw) {
+  const float pad = 2.0f;
+  const ImVec2 size = ImGui::CalcTextSize(item.text);
+  const float w = size.x + 2 * pad, h = size.y + 2 * pad;
+  const ImVec2 p = item.anchor;
+  // Candidate top-left corners: beside, above, below, the diagonals; then farther out.
+  const float near_d = 6.0f, far_d = 22.0f;
+  const ImVec2 candidates[] = {
+      {p.x + near_d, p.y - h * 0.5f},
+      {p.x - near_d - w, p.y - h * 0.5f},
+      {p.x - w * 0.5f, p.y - near_d - h},
+      {p.x - w * 0.5f, p.y + near_d},
+      {p.x + near_d * 0.7f, p.y - near_d * 0.7f - h},
+      {p.x - near_d * 0.7f - w, p.y - near_d * 0.7f - h},
+      {p.x + near_d * 0.7f, p.y + near_d * 0.7f},
+      {p.x - near_d * 0.7f - w, p.y + near_d * 0.7f},
+      {p.x + far_d, p.y - h * 0.5f},
+      {p.x - far_d - w, p.y - h * 0.5f},
+      {p.x - w * 0.5f, p.y - far_d - h},
+      {p.x - w * 0.5f, p.y + far_d},
+      {p.x + far_d * 0.7f, p.y - far_d * 0.7f - h},
+      {p.x - far_d * 0.7f - w, p.y - far_d * 0.7f - h},
+      {p.x + far_d * 0.7f, p.y + far_d * 0.7f},
+      {p.x - far_d * 0.7f - w, p.y + far_d * 0.7f},
+  };
+  for (const ImVec2& c : candidates) {
+    const ImVec4 r(c.x, c.y, c.x + w, c.y + h);
+    bool free = r.x >= v.x && r.y >= v.y && r.z <= v.x + v.z && r.w <= v.y + v.w;
+    for (std::size_t k = 0; free && k < placed_rects_.size(); ++k)
+      free = !overlaps(r, placed_rects_[k]);
+    if (!free) continue;
+    placed_rects_.push_back(ImVec4(r.x - 1, r.y - 1, r.z + 1, r.w + 1));
+    if (&c - candidates >= 8) {
+      // Leader line from the joint to the nearest point of the box.
+      const ImVec2 q(std::clamp(p.x, r.x, r.z), std::clamp(p.y, r.y, r.w));
+      draw->AddLine(p, q, IM_COL32(220, 220, 220, 150), 1.0f);
+    }
+    draw->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.z, r.w),
+                        item.dim ? IM_COL32(0, 0, 0, 110) : IM_COL32(10, 12, 16, 205), 2.0f);
+    draw->AddText(ImVec2(r.x + pad, r.y + pad), item.colour, item.text);
+    return;
+  }
+}
+
+void AvatarLayer::draw_labels(const Scene& scene, const ViewerSettings& settings,
+                              const glm::mat4& view_proj, const ScreenLayout& layout) {
+  if (settings.overlay == OverlayMode::None) return;
+  label_items_.clear();
+  placed_rects_.clear();
+  const glm::vec4& v = layout.view_rect();
+  collect_labels(scene, settings, view_proj, v);
   // std::sort with the joint order as tie-break: stable, and unlike std::stable_sort it
   // needs no temporary buffer (nothing allocated per frame).
   std::sort(label_items_.begin(), label_items_.end(), [](const LabelItem& x, const LabelItem& y) {
     return x.priority != y.priority ? x.priority < y.priority : x.order < y.order;
   });
-
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  const float pad = 2.0f;
   // No sensor on a bone: a small grey ring on its joint says so without adding text (drawn
   // first, so real labels stay on top).
   for (const LabelItem& item : label_items_) {
@@ -102,51 +149,8 @@ void Viewer::draw_labels(const Scene& scene, const glm::mat4& view_proj) {
     draw->AddCircle(item.anchor, 4.5f, IM_COL32(20, 20, 20, 200), 12, 3.0f);
     draw->AddCircle(item.anchor, 4.5f, IM_COL32(190, 190, 190, 220), 12, 1.2f);
   }
-  for (const LabelItem& item : label_items_) {
-    if (item.dim) continue;
-    const ImVec2 size = ImGui::CalcTextSize(item.text);
-    const float w = size.x + 2 * pad, h = size.y + 2 * pad;
-    const ImVec2 p = item.anchor;
-    // Candidate top-left corners: beside, above, below, the diagonals; then farther out.
-    const float near_d = 6.0f, far_d = 22.0f;
-    const ImVec2 candidates[] = {
-        {p.x + near_d, p.y - h * 0.5f},
-        {p.x - near_d - w, p.y - h * 0.5f},
-        {p.x - w * 0.5f, p.y - near_d - h},
-        {p.x - w * 0.5f, p.y + near_d},
-        {p.x + near_d * 0.7f, p.y - near_d * 0.7f - h},
-        {p.x - near_d * 0.7f - w, p.y - near_d * 0.7f - h},
-        {p.x + near_d * 0.7f, p.y + near_d * 0.7f},
-        {p.x - near_d * 0.7f - w, p.y + near_d * 0.7f},
-        {p.x + far_d, p.y - h * 0.5f},
-        {p.x - far_d - w, p.y - h * 0.5f},
-        {p.x - w * 0.5f, p.y - far_d - h},
-        {p.x - w * 0.5f, p.y + far_d},
-        {p.x + far_d * 0.7f, p.y - far_d * 0.7f - h},
-        {p.x - far_d * 0.7f - w, p.y - far_d * 0.7f - h},
-        {p.x + far_d * 0.7f, p.y + far_d * 0.7f},
-        {p.x - far_d * 0.7f - w, p.y + far_d * 0.7f},
-    };
-    const int tries = 16;
-    for (int c = 0; c < tries; ++c) {
-      const ImVec4 r(candidates[c].x, candidates[c].y, candidates[c].x + w, candidates[c].y + h);
-      bool free = r.x >= view_rect_.x && r.y >= view_rect_.y &&
-                  r.z <= view_rect_.x + view_rect_.z && r.w <= view_rect_.y + view_rect_.w;
-      for (std::size_t k = 0; free && k < placed_rects_.size(); ++k)
-        free = !overlaps(r, placed_rects_[k]);
-      if (!free) continue;
-      placed_rects_.push_back(ImVec4(r.x - 1, r.y - 1, r.z + 1, r.w + 1));
-      if (c >= 8) {
-        // Leader line from the joint to the nearest point of the box.
-        const ImVec2 q(std::clamp(p.x, r.x, r.z), std::clamp(p.y, r.y, r.w));
-        draw->AddLine(p, q, IM_COL32(220, 220, 220, 150), 1.0f);
-      }
-      draw->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.z, r.w),
-                          item.dim ? IM_COL32(0, 0, 0, 110) : IM_COL32(10, 12, 16, 205), 2.0f);
-      draw->AddText(ImVec2(r.x + pad, r.y + pad), item.colour, item.text);
-      break;
-    }
-  }
+  for (const LabelItem& item : label_items_)
+    if (!item.dim) place_label(item, v, draw);
 }
 
 }  // namespace mocap::viewer

@@ -6,10 +6,11 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
-#include "viewer/viewer.h"
+#include "viewer/panels.h"
 
 namespace mocap::viewer {
 namespace {
@@ -30,18 +31,78 @@ const char* channel_name(Channel c) {
   }
 }
 
+// The samples a plot draws: the clip's frames, or the live history, by index.
+struct Samples {
+  const ClipCurves* clip;
+  const AngleHistory& hist;
+  std::size_t n;
+  double t0, t1;
+  float angle(std::size_t i, int k) const {
+    return clip ? clip->angles[i][static_cast<std::size_t>(k)]
+                : hist[i].angles[static_cast<std::size_t>(k)];
+  }
+  double time(std::size_t i) const {
+    return clip ? static_cast<double>(i) * clip->frame_time : hist[i].time;
+  }
+};
+
+// The plot's rectangle and value range.
+struct PlotFrame {
+  ImVec2 p0, p1;
+  float lo, hi;
+  double t0, t1;
+  float x_of(double t) const {
+    return p0.x + static_cast<float>((t - t0) / (t1 - t0)) * (p1.x - p0.x);
+  }
+  float y_of(float v) const { return p1.y - (v - lo) / (hi - lo) * (p1.y - p0.y); }
+};
+
+// The curves: one pass per channel. Where several samples share a pixel column, the path
+// goes through their min and max (an envelope), so peaks survive on long clips.
+void plot_channels(ImDrawList* dl, const Samples& s, const PlotFrame& f, int count) {
+  const std::size_t n = s.n;
+  const int columns = std::max(1, static_cast<int>(f.p1.x - f.p0.x));
+  std::size_t first_shown = 0;
+  while (first_shown < n && s.time(first_shown) < s.t0) ++first_shown;  // live: the window
+  if (first_shown > 0) --first_shown;  // from just off the left edge
+  const bool dense = n - first_shown > static_cast<std::size_t>(columns) * 2;
+  for (int k = 0; k < count; ++k) {
+    if (!dense) {
+      for (std::size_t i = first_shown; i < n; ++i)
+        dl->PathLineTo(ImVec2(f.x_of(s.time(i)), f.y_of(s.angle(i, k))));
+    } else {
+      std::size_t i = first_shown;
+      for (int c = 0; c < columns && i < n; ++c) {
+        const double column_end = s.t0 + (s.t1 - s.t0) * (static_cast<double>(c) + 1.0) / columns;
+        if (s.time(i) > column_end) continue;  // no sample falls in this column
+        float cmin = s.angle(i, k), cmax = cmin;
+        std::size_t imin = i, imax = i;
+        for (; i < n && s.time(i) <= column_end; ++i) {
+          if (s.angle(i, k) < cmin) cmin = s.angle(i, k), imin = i;
+          if (s.angle(i, k) > cmax) cmax = s.angle(i, k), imax = i;
+        }
+        const float x = f.p0.x + static_cast<float>(c) + 0.5f;
+        dl->PathLineTo(ImVec2(x, f.y_of(imin <= imax ? cmin : cmax)));
+        dl->PathLineTo(ImVec2(x, f.y_of(imin <= imax ? cmax : cmin)));
+      }
+    }
+    dl->PathStroke(kChannelColour[k], 0, 1.5f);
+  }
+}
+
 }  // namespace
 
-void Viewer::draw_curves_panel(const Scene& scene) {
+void CurvesPanel::draw(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float view_w = view_rect_.z;
-  ImGui::SetNextWindowPos(
-      ImVec2(std::max(8.0f, view_w - std::min(460.0f, view_w * 0.5f) - 8.0f), top_margin()),
-      ImGuiCond_FirstUseEver);
+  const float view_w = ctx.layout.view_rect().z;
+  ImGui::SetNextWindowPos(ImVec2(std::max(8.0f, view_w - std::min(460.0f, view_w * 0.5f) - 8.0f),
+                                 ctx.layout.top_margin()),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(
       ImVec2(std::min(460.0f, view_w * 0.5f), std::min(230.0f, display.y * 0.35f)),
       ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Curves", &settings_.panels.curves, panel_window_flags(settings_))) {
+  if (!ImGui::Begin("Curves", &ctx.settings.panels.curves, panel_window_flags(ctx.settings))) {
     ImGui::End();
     return;
   }
@@ -65,10 +126,30 @@ void Viewer::draw_curves_panel(const Scene& scene) {
     curves_frames_ = scene.clip->frame_count;
     curves_joint_ = joint;
   }
-
-  // Channel names and count.
-  std::array<Channel, 3> channels{Channel::Xrotation, Channel::Yrotation, Channel::Zrotation};
   int count = 0;
+  draw_header(ctx, j, joint, playback, count);
+  if (count == 0) {
+    ImGui::TextDisabled("this joint has no rotation channels");
+    ImGui::End();
+    return;
+  }
+  const ClipCurves* cc = playback && clip_curves_ ? &*clip_curves_ : nullptr;
+  const bool live_ok =
+      !playback && scene.history_avatar == scene.selected_avatar && scene.history_joint == joint;
+  const std::size_t n = cc ? cc->angles.size() : live_ok ? scene.angle_history.size() : 0;
+  if (n == 0)
+    ImGui::TextDisabled(playback ? "no frames" : "no samples yet (waiting for frames)");
+  else
+    draw_plot(ctx, cc, live_ok, count);
+  ImGui::End();
+}
+
+// The bone's name and channel legend, its trail, the live window length.
+void CurvesPanel::draw_header(PanelContext& ctx, const Joint& j, int joint, bool playback,
+                              int& count) {
+  const Scene& scene = ctx.scene;
+  std::array<Channel, 3> channels{Channel::Xrotation, Channel::Yrotation, Channel::Zrotation};
+  count = 0;
   for (Channel c : j.channels)
     if (is_rotation(c) && count < 3) channels[static_cast<std::size_t>(count++)] = c;
   ImGui::Text("%s", j.name.c_str());
@@ -80,57 +161,38 @@ void Viewer::draw_curves_panel(const Scene& scene) {
   }
   // The trail behind this bone, and its length.
   bool trail_here = scene.trail.joint == joint && scene.trail.avatar == scene.selected_avatar;
-  if (ImGui::Checkbox("trail", &trail_here)) requests_.trail_joint = trail_here ? joint : -1;
+  if (ImGui::Checkbox("trail", &trail_here)) ctx.requests.trail_joint = trail_here ? joint : -1;
   ImGui::SameLine();
   float trail_seconds = static_cast<float>(scene.trail.trail.length());
   ImGui::SetNextItemWidth(110);
   if (ImGui::SliderFloat("##trail_s", &trail_seconds, 0.1f, 10.0f, "%.1f s",
                          ImGuiSliderFlags_Logarithmic))
-    requests_.trail_seconds = trail_seconds;
+    ctx.requests.trail_seconds = trail_seconds;
   if (!playback) {
     ImGui::SameLine(0, 16);
-    float window = static_cast<float>(settings_.curves_seconds);
+    float window = static_cast<float>(ctx.settings.curves_seconds);
     ImGui::SetNextItemWidth(110);
     if (ImGui::SliderFloat("window", &window, 1.0f, 10.0f, "%.0f s"))
-      settings_.curves_seconds = window;
+      ctx.settings.curves_seconds = window;
   }
-  if (count == 0) {
-    ImGui::TextDisabled("this joint has no rotation channels");
-    ImGui::End();
-    return;
-  }
+}
 
-  // Samples: a sample count, and accessors for time and angle by index.
-  const ClipCurves* cc = playback && clip_curves_ ? &*clip_curves_ : nullptr;
+void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_ok, int count) {
+  const Scene& scene = ctx.scene;
   const AngleHistory& hist = scene.angle_history;
-  const bool live_ok =
-      !playback && scene.history_avatar == scene.selected_avatar && scene.history_joint == joint;
-  const std::size_t n = cc ? cc->angles.size() : live_ok ? hist.size() : 0;
-  if (n == 0) {
-    ImGui::TextDisabled(playback ? "no frames" : "no samples yet (waiting for frames)");
-    ImGui::End();
-    return;
-  }
-  auto angle = [&](std::size_t i, int k) {
-    return cc ? cc->angles[i][static_cast<std::size_t>(k)]
-              : hist[i].angles[static_cast<std::size_t>(k)];
-  };
-  double t0, t1;
+  Samples s{cc, hist, cc ? cc->angles.size() : live_ok ? hist.size() : 0, 0.0, 0.0};
   if (cc) {
-    t0 = 0.0;
-    t1 = std::max(1e-9, static_cast<double>(n - 1) * cc->frame_time);
+    s.t0 = 0.0;
+    s.t1 = std::max(1e-9, static_cast<double>(s.n - 1) * cc->frame_time);
   } else {
-    t1 = hist.newest().time;
-    t0 = t1 - settings_.curves_seconds;
+    s.t1 = hist.newest().time;
+    s.t0 = s.t1 - ctx.settings.curves_seconds;
   }
-  auto time_of = [&](std::size_t i) {
-    return cc ? static_cast<double>(i) * cc->frame_time : hist[i].time;
-  };
   float lo = 1e30f, hi = -1e30f;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < s.n; ++i)
     for (int k = 0; k < count; ++k) {
-      lo = std::min(lo, angle(i, k));
-      hi = std::max(hi, angle(i, k));
+      lo = std::min(lo, s.angle(i, k));
+      hi = std::max(hi, s.angle(i, k));
     }
   if (hi - lo < 1.0f) {
     const float mid = 0.5f * (lo + hi);
@@ -145,66 +207,38 @@ void Viewer::draw_curves_panel(const Scene& scene) {
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float axis_w = 46.0f;
-  const ImVec2 p0(origin.x + axis_w, origin.y),
-      p1(origin.x + avail.x, origin.y + std::max(avail.y, 40.0f));
+  const PlotFrame f{ImVec2(origin.x + axis_w, origin.y),
+                    ImVec2(origin.x + avail.x, origin.y + std::max(avail.y, 40.0f)),
+                    lo,
+                    hi,
+                    s.t0,
+                    s.t1};
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(p0, p1, IM_COL32(20, 22, 26, 255));
-  const float pw = p1.x - p0.x, ph = p1.y - p0.y;
-  auto x_of = [&](double t) { return p0.x + static_cast<float>((t - t0) / (t1 - t0)) * pw; };
-  auto y_of = [&](float v) { return p1.y - (v - lo) / (hi - lo) * ph; };
+  dl->AddRectFilled(f.p0, f.p1, IM_COL32(20, 22, 26, 255));
   // The in/out range (playback).
   if (cc && scene.playback.frame_count > 0)
     dl->AddRectFilled(
-        ImVec2(x_of(static_cast<double>(scene.playback.in_frame) * cc->frame_time), p0.y),
-        ImVec2(x_of(static_cast<double>(scene.playback.out_frame) * cc->frame_time), p1.y),
+        ImVec2(f.x_of(static_cast<double>(scene.playback.in_frame) * cc->frame_time), f.p0.y),
+        ImVec2(f.x_of(static_cast<double>(scene.playback.out_frame) * cc->frame_time), f.p1.y),
         IM_COL32(60, 90, 70, 90));
   // Grid: zero and the extremes.
   char label[32];
   for (float v : {hi - pad, 0.0f, lo + pad}) {
     if (v < lo || v > hi) continue;
-    dl->AddLine(ImVec2(p0.x, y_of(v)), ImVec2(p1.x, y_of(v)), IM_COL32(70, 74, 80, 255));
+    dl->AddLine(ImVec2(f.p0.x, f.y_of(v)), ImVec2(f.p1.x, f.y_of(v)), IM_COL32(70, 74, 80, 255));
     std::snprintf(label, sizeof label, "%.0f", static_cast<double>(v));
-    dl->AddText(ImVec2(origin.x, y_of(v) - ImGui::GetFontSize() * 0.5f),
+    dl->AddText(ImVec2(origin.x, f.y_of(v) - ImGui::GetFontSize() * 0.5f),
                 IM_COL32(150, 150, 150, 255), label);
   }
-  // The curves: one pass per channel. Where several samples share a pixel column, the
-  // path goes through their min and max (an envelope), so peaks survive on long clips.
-  dl->PushClipRect(p0, p1, true);
-  const int columns = std::max(1, static_cast<int>(pw));
-  std::size_t first_shown = 0;
-  while (first_shown < n && time_of(first_shown) < t0) ++first_shown;  // live: the window
-  if (first_shown > 0) --first_shown;  // from just off the left edge
-  const bool dense = n - first_shown > static_cast<std::size_t>(columns) * 2;
-  for (int k = 0; k < count; ++k) {
-    if (!dense) {
-      for (std::size_t i = first_shown; i < n; ++i)
-        dl->PathLineTo(ImVec2(x_of(time_of(i)), y_of(angle(i, k))));
-    } else {
-      std::size_t i = first_shown;
-      for (int c = 0; c < columns && i < n; ++c) {
-        const double column_end = t0 + (t1 - t0) * (static_cast<double>(c) + 1.0) / columns;
-        if (time_of(i) > column_end) continue;  // no sample falls in this column
-        float cmin = angle(i, k), cmax = cmin;
-        std::size_t imin = i, imax = i;
-        for (; i < n && time_of(i) <= column_end; ++i) {
-          if (angle(i, k) < cmin) cmin = angle(i, k), imin = i;
-          if (angle(i, k) > cmax) cmax = angle(i, k), imax = i;
-        }
-        const float x = p0.x + static_cast<float>(c) + 0.5f;
-        dl->PathLineTo(ImVec2(x, y_of(imin <= imax ? cmin : cmax)));
-        dl->PathLineTo(ImVec2(x, y_of(imin <= imax ? cmax : cmin)));
-      }
-    }
-    dl->PathStroke(kChannelColour[k], 0, 1.5f);
-  }
+  dl->PushClipRect(f.p0, f.p1, true);
+  plot_channels(dl, s, f, count);
   // The playhead.
   if (cc) {
-    const float x = x_of(scene.playback.time);
-    dl->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), IM_COL32(255, 220, 60, 255), 1.5f);
+    const float x = f.x_of(scene.playback.time);
+    dl->AddLine(ImVec2(x, f.p0.y), ImVec2(x, f.p1.y), IM_COL32(255, 220, 60, 255), 1.5f);
   }
   dl->PopClipRect();
-  ImGui::Dummy(ImVec2(avail.x, p1.y - p0.y));
-  ImGui::End();
+  ImGui::Dummy(ImVec2(avail.x, f.p1.y - f.p0.y));
 }
 
 }  // namespace mocap::viewer

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <system_error>
 
-#include "viewer/viewer.h"
+#include "viewer/panels.h"
 
 namespace mocap::viewer {
 namespace {
@@ -22,19 +22,15 @@ bool is_bvh(const std::filesystem::path& p) {
 
 }  // namespace
 
-float Viewer::menu_height() const {
-  return settings_.panels.menu ? ImGui::GetFrameHeight() : 0.0f;
-}
-
-void Viewer::refresh_browser() {
+void OpenDialog::refresh() {
   namespace fs = std::filesystem;
-  browse_entries_.clear();
-  browse_error_.clear();
+  entries_.clear();
+  error_.clear();
   std::error_code ec;
-  if (browse_dir_.empty()) browse_dir_ = fs::current_path(ec).string();
-  fs::directory_iterator it(browse_dir_, fs::directory_options::skip_permission_denied, ec);
+  if (dir_.empty()) dir_ = fs::current_path(ec).string();
+  fs::directory_iterator it(dir_, fs::directory_options::skip_permission_denied, ec);
   if (ec) {
-    browse_error_ = browse_dir_ + ": " + ec.message();
+    error_ = dir_ + ": " + ec.message();
     return;
   }
   for (const fs::directory_entry& e : it) {
@@ -42,58 +38,54 @@ void Viewer::refresh_browser() {
     const bool dir = e.is_directory(entry_ec);
     const std::string name = e.path().filename().string();
     if (name.empty() || name[0] == '.') continue;  // hidden files and folders
-    if (dir || is_bvh(e.path())) browse_entries_.emplace_back(name, dir);
+    if (dir || is_bvh(e.path())) entries_.emplace_back(name, dir);
   }
   // Folders first, then files, each by name.
-  std::sort(browse_entries_.begin(), browse_entries_.end(), [](const auto& a, const auto& b) {
+  std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) {
     if (a.second != b.second) return a.second;
     return a.first < b.first;
   });
 }
 
-void Viewer::draw_main_menu(const Scene& scene) {
+void FileMenu::draw_menu_bar(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) open_dialog_requested_ = true;
-    if (ImGui::BeginMenu("Recent files", !settings_.recent_files.empty())) {
-      for (const std::string& path : settings_.recent_files)
-        if (ImGui::MenuItem(path.c_str())) requests_.open_path = path;
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) open_.request();
+    if (ImGui::BeginMenu("Recent files", !ctx.settings.recent_files.empty())) {
+      for (const std::string& path : ctx.settings.recent_files)
+        if (ImGui::MenuItem(path.c_str())) ctx.requests.open_path = path;
       ImGui::EndMenu();
     }
     ImGui::Separator();
     if (ImGui::BeginMenu("Export")) {
       if (ImGui::MenuItem("Screenshot (PNG)...", "F12")) {
-        export_kind_ = 0;
-        export_dialog_requested_ = true;
+        export_.request(0, false);
       }
       if (ImGui::MenuItem("Angle table (CSV)...")) {
-        export_kind_ = 1;
-        csv_positions_ = false;
-        export_dialog_requested_ = true;
+        export_.request(1, false);
       }
       if (ImGui::MenuItem("Joint positions (CSV)...")) {
-        export_kind_ = 1;
-        csv_positions_ = true;
-        export_dialog_requested_ = true;
+        export_.request(1, true);
       }
       ImGui::EndMenu();
     }
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Q")) requests_.quit = true;
+    if (ImGui::MenuItem("Quit", "Q")) ctx.requests.quit = true;
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    ImGui::MenuItem("Connection", "C", &settings_.panels.connection);
-    ImGui::MenuItem("Settings", "S", &settings_.panels.settings);
-    ImGui::MenuItem("Bones", "B", &settings_.panels.bones);
-    ImGui::MenuItem("Status line", "T", &settings_.panels.status);
-    ImGui::MenuItem("Timeline", nullptr, &settings_.panels.timeline);
-    ImGui::MenuItem("Curves", nullptr, &settings_.panels.curves);
-    ImGui::MenuItem("Help", "F1", &settings_.panels.help);
+    ImGui::MenuItem("Connection", "C", &ctx.settings.panels.connection);
+    ImGui::MenuItem("Settings", "S", &ctx.settings.panels.settings);
+    ImGui::MenuItem("Bones", "B", &ctx.settings.panels.bones);
+    ImGui::MenuItem("Status line", "T", &ctx.settings.panels.status);
+    ImGui::MenuItem("Timeline", nullptr, &ctx.settings.panels.timeline);
+    ImGui::MenuItem("Curves", nullptr, &ctx.settings.panels.curves);
+    ImGui::MenuItem("Help", "F1", &ctx.settings.panels.help);
     ImGui::EndMenu();
   }
   // Right side: the last outcome of a file action.
-  const std::string& note = !message_.empty() ? message_ : scene.file.message;
+  const std::string& note = !ctx.message.empty() ? ctx.message : scene.file.message;
   if (!note.empty()) {
     ImGui::SameLine(0, 30);
     ImGui::TextDisabled("%s", note.c_str());
@@ -101,16 +93,14 @@ void Viewer::draw_main_menu(const Scene& scene) {
   ImGui::EndMainMenuBar();
 }
 
-void Viewer::draw_file_popups(const Scene& scene) {
+void OpenDialog::draw(PanelContext& ctx) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
-
-  // Open dialog.
-  if (open_dialog_requested_) {
-    open_dialog_requested_ = false;
-    if (browse_dir_.empty() && !settings_.recent_files.empty())
-      browse_dir_ = std::filesystem::path(settings_.recent_files.front()).parent_path().string();
-    refresh_browser();
+  if (requested_) {
+    requested_ = false;
+    if (dir_.empty() && !ctx.settings.recent_files.empty())
+      dir_ = std::filesystem::path(ctx.settings.recent_files.front()).parent_path().string();
+    refresh();
     ImGui::OpenPopup("Open a BVH file");
   }
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
@@ -119,75 +109,87 @@ void Viewer::draw_file_popups(const Scene& scene) {
       ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Open a BVH file", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::SetNextItemWidth(-80);
-    const bool enter = ImGui::InputText("##path", open_buffer_, sizeof open_buffer_,
+    const bool enter = ImGui::InputText("##path", path_buffer_, sizeof path_buffer_,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if ((ImGui::Button("Open") || enter) && open_buffer_[0]) {
-      requests_.open_path = std::string(open_buffer_);
+    if ((ImGui::Button("Open") || enter) && path_buffer_[0]) {
+      ctx.requests.open_path = std::string(path_buffer_);
       ImGui::CloseCurrentPopup();
     }
-    ImGui::TextDisabled("in %s", browse_dir_.c_str());
+    ImGui::TextDisabled("in %s", dir_.c_str());
     ImGui::SameLine();
     if (ImGui::SmallButton("up")) {
-      browse_dir_ = std::filesystem::path(browse_dir_).parent_path().string();
-      refresh_browser();
+      dir_ = std::filesystem::path(dir_).parent_path().string();
+      refresh();
     }
-    if (ImGui::BeginChild("##browser", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true)) {
-      if (!browse_error_.empty())
-        ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", browse_error_.c_str());
-      std::string enter_dir;
-      for (const auto& [name, dir] : browse_entries_) {
-        char label[600];
-        std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
-        if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick)) {
-          const std::string full = (std::filesystem::path(browse_dir_) / name).string();
-          if (dir) {
-            enter_dir = full;
-          } else {
-            std::snprintf(open_buffer_, sizeof open_buffer_, "%s", full.c_str());
-            if (ImGui::IsMouseDoubleClicked(0)) {
-              requests_.open_path = full;
-              ImGui::CloseCurrentPopup();
-            }
-          }
-        }
-      }
-      if (browse_entries_.empty() && browse_error_.empty())
-        ImGui::TextDisabled("no folders or .bvh files here");
-      if (!enter_dir.empty()) {
-        browse_dir_ = enter_dir;
-        refresh_browser();
-      }
-    }
-    ImGui::EndChild();
+    draw_browser(ctx);
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
 
-  // Export dialog: a path and what to write.
-  if (export_dialog_requested_) {
-    export_dialog_requested_ = false;
+void OpenDialog::draw_browser(PanelContext& ctx) {
+  if (ImGui::BeginChild("##browser", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true)) {
+    if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", error_.c_str());
+    std::string enter_dir;
+    for (const auto& [name, dir] : entries_) {
+      char label[600];
+      std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
+      if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick)) {
+        const std::string full = (std::filesystem::path(dir_) / name).string();
+        if (dir) {
+          enter_dir = full;
+        } else {
+          std::snprintf(path_buffer_, sizeof path_buffer_, "%s", full.c_str());
+          if (ImGui::IsMouseDoubleClicked(0)) {
+            ctx.requests.open_path = full;
+            ImGui::CloseCurrentPopup();
+          }
+        }
+      }
+    }
+    if (entries_.empty() && error_.empty()) ImGui::TextDisabled("no folders or .bvh files here");
+    if (!enter_dir.empty()) {
+      dir_ = enter_dir;
+      refresh();
+    }
+  }
+  ImGui::EndChild();
+}
+
+void ExportDialog::request(int kind, bool positions) {
+  kind_ = kind;
+  if (kind == 1) positions_ = positions;
+  requested_ = true;
+}
+
+void ExportDialog::draw(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
+  if (requested_) {
+    requested_ = false;
     ImGui::OpenPopup("Export");
   }
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal(
           "Export", nullptr,
           ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::RadioButton("screenshot (PNG)", &export_kind_, 0);
+    ImGui::RadioButton("screenshot (PNG)", &kind_, 0);
     ImGui::SameLine();
-    ImGui::RadioButton("table (CSV)", &export_kind_, 1);
-    if (export_kind_ == 0) {
+    ImGui::RadioButton("table (CSV)", &kind_, 1);
+    if (kind_ == 0) {
       ImGui::SetNextItemWidth(420);
       ImGui::InputText("path", screenshot_buffer_, sizeof screenshot_buffer_);
     } else {
       ImGui::SetNextItemWidth(420);
       ImGui::InputText("path", csv_buffer_, sizeof csv_buffer_);
-      int what = csv_positions_ ? 1 : 0;
+      int what = positions_ ? 1 : 0;
       ImGui::RadioButton("angle table", &what, 0);
       ImGui::SameLine();
       ImGui::RadioButton("joint positions", &what, 1);
-      csv_positions_ = what == 1;
-      int range = csv_whole_clip_ ? 1 : 0;
+      positions_ = what == 1;
+      int range = whole_clip_ ? 1 : 0;
       ImGui::RadioButton("current frame", &range, 0);
       ImGui::SameLine();
       if (scene.clip) {
@@ -196,13 +198,13 @@ void Viewer::draw_file_popups(const Scene& scene) {
         ImGui::TextDisabled("(whole clip: open a file)");
         range = 0;
       }
-      csv_whole_clip_ = range == 1;
+      whole_clip_ = range == 1;
     }
     if (ImGui::Button("Export")) {
-      if (export_kind_ == 0) {
-        request_screenshot(screenshot_buffer_);  // next frame, without this dialog
+      if (kind_ == 0) {
+        ctx.screenshot_request = screenshot_buffer_;  // next frame, without this dialog
       } else {
-        requests_.export_csv = UiRequests::CsvExport{csv_buffer_, csv_whole_clip_, csv_positions_};
+        ctx.requests.export_csv = UiRequests::CsvExport{csv_buffer_, whole_clip_, positions_};
       }
       ImGui::CloseCurrentPopup();
     }
@@ -210,8 +212,20 @@ void Viewer::draw_file_popups(const Scene& scene) {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
 
-  // A failed open: once per error.
+void FileMenu::draw_popups(PanelContext& ctx) {
+  open_.draw(ctx);
+  export_.draw(ctx);
+  draw_error(ctx);
+  draw_loading(ctx);
+}
+
+// A failed open: once per error.
+void FileMenu::draw_error(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
   if (!scene.file.error.empty() && scene.file.error_serial != shown_error_serial_) {
     shown_error_serial_ = scene.file.error_serial;
     ImGui::OpenPopup("Cannot open the file");
@@ -226,8 +240,13 @@ void Viewer::draw_file_popups(const Scene& scene) {
     if (ImGui::Button("OK")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
 
-  // Background load: progress and cancel, over everything, never modal (the view keeps going).
+// Background load: progress and cancel, over everything, never modal (the view keeps going).
+void FileMenu::draw_loading(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
   if (scene.file.loading) {
     ImGui::SetNextWindowPos(ImVec2(centre.x, display.y * 0.3f), ImGuiCond_Always,
                             ImVec2(0.5f, 0.5f));
@@ -241,7 +260,7 @@ void Viewer::draw_file_popups(const Scene& scene) {
       std::snprintf(overlay, sizeof overlay, "%.0f%%", scene.file.progress * 100.0f);
       ImGui::ProgressBar(scene.file.progress, ImVec2(-70, 0), overlay);
       ImGui::SameLine();
-      if (ImGui::Button("Cancel")) requests_.cancel_load = true;
+      if (ImGui::Button("Cancel")) ctx.requests.cancel_load = true;
     }
     ImGui::End();
   }

@@ -402,7 +402,29 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
       camera.projection(static_cast<float>(viewport.z) / static_cast<float>(viewport.w)) *
       camera.view();
 
-  // Ground grid: blended, no depth writes.
+  draw_grid(view_proj, grid_centre);
+  end_pass(1);
+
+  draw_shadow(camera, view_proj);
+  end_pass(2);
+
+  draw_skeleton();
+  glBindVertexArray(0);
+  end_pass(3);
+
+  if (samples_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, fb.x, fb.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  end_pass(4);
+  glViewport(0, 0, fb.x, fb.y);
+  glDisable(GL_DEPTH_TEST);
+}
+
+// Ground grid: blended, no depth writes.
+void SceneRenderer::draw_grid(const glm::mat4& view_proj, const glm::vec3& grid_centre) {
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   glEnable(GL_DEPTH_TEST);
@@ -418,8 +440,10 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   glBindVertexArray(grid_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 6);
   ++stats_.draw_calls;
-  end_pass(1);
+}
 
+// The solid program's uniforms, then the ground projection of the bones.
+void SceneRenderer::draw_shadow(const OrbitCamera& camera, const glm::mat4& view_proj) {
   upload(bone_mesh_, bones_);
   upload(sphere_mesh_, joints_);
 
@@ -448,9 +472,11 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
   // this pass costs about as much as a drawn one.)
   ++stats_.draw_calls;
   glDisable(GL_STENCIL_TEST);
-  end_pass(2);
+}
 
-  // The skeleton: opaque, depth-tested.
+// The skeleton and its trail (the solid program is bound).
+void SceneRenderer::draw_skeleton() {
+  // Opaque, depth-tested.
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
@@ -474,18 +500,6 @@ void SceneRenderer::draw(const OrbitCamera& camera, glm::ivec2 fb, glm::ivec4 vi
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
   }
-  glBindVertexArray(0);
-  end_pass(3);
-
-  if (samples_) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    glBlitFramebuffer(0, 0, fb.x, fb.y, 0, 0, fb.x, fb.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
-  end_pass(4);
-  glViewport(0, 0, fb.x, fb.y);
-  glDisable(GL_DEPTH_TEST);
 }
 
 }  // namespace mocap::viewer

@@ -69,6 +69,9 @@ class SceneRenderer {
   void make_mesh(Mesh& mesh, const std::vector<float>& interleaved);
   void upload(Mesh& mesh, const std::vector<SolidInstance>& instances);
   void ensure_target(glm::ivec2 size);
+  void draw_grid(const glm::mat4& view_proj, const glm::vec3& grid_centre);
+  void draw_shadow(const OrbitCamera& camera, const glm::mat4& view_proj);
+  void draw_skeleton();
 
   unsigned solid_program_ = 0, grid_program_ = 0;
   Mesh bone_mesh_, sphere_mesh_, trail_mesh_;

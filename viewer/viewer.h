@@ -1,4 +1,5 @@
 // The viewer: one frame = input -> camera -> ImGui panels and labels -> GL -> present.
+// It holds the layout, the camera rig, the avatars' structure and one object per panel.
 // Runs the same over any RenderBackend (window or OSMesa). The app fills the Scene and the
 // ConnectionView every frame and acts on the UiRequests that come back.
 #pragma once
@@ -14,6 +15,10 @@
 #include <imgui.h>
 
 #include "stream/analysis/angle_history.h"
+#include "viewer/avatar_layer.h"
+#include "viewer/camera_rig.h"
+#include "viewer/layout.h"
+#include "viewer/panels.h"
 #include "viewer/render_backend.h"
 #include "viewer/scene.h"
 #include "viewer/scene_renderer.h"
@@ -49,14 +54,16 @@ class Viewer {
   void read_pixels(std::vector<unsigned char>& rgba, glm::ivec2& size) const;
 
   ViewerSettings& settings() { return settings_; }
-  OrbitCamera& camera() { return camera_; }
+  OrbitCamera& camera() { return rig_.camera(); }
   const FrameTimings& timings() const { return timings_; }
-  const SceneRenderer& renderer() const { return renderer_; }
-  SceneRenderer& renderer() { return renderer_; }
-  void apply_camera_preset(CameraPreset preset, const Scene& scene);
-  void frame_all(const Scene& scene);
+  const SceneRenderer& renderer() const { return avatars_.renderer(); }
+  SceneRenderer& renderer() { return avatars_.renderer(); }
+  void apply_camera_preset(CameraPreset preset, const Scene& scene) {
+    rig_.apply_preset(preset, scene);
+  }
+  void frame_all(const Scene& scene) { rig_.frame_all(scene); }
   // The 3D view's rectangle (display coordinates: x, y, w, h) and its view-projection.
-  const glm::vec4& view_rect() const { return view_rect_; }
+  const glm::vec4& view_rect() const { return layout_.view_rect(); }
   glm::mat4 view_projection() const;
   // Where a display point falls on screen, and what solid is under it (the last frame's).
   glm::vec2 project(const glm::vec3& world) const;
@@ -69,108 +76,35 @@ class Viewer {
   const std::string& last_message() const { return message_; }
 
  private:
+  // viewer/viewer_input.cpp: mouse to the camera and picking, keys to the view and requests.
   void handle_input(Scene& scene);
-  void draw_connection_panel(const ConnectionView& connection);
-  void draw_settings_panel(Scene& scene);
-  // viewer/panel_live.cpp: the live parts of the connection panel, the avatar settings.
-  void draw_live_state(const ConnectionView& connection);
-  void draw_network_health(const ConnectionView& connection);
-  void draw_sensor_flags(const ConnectionView& connection);
-  void draw_recording_details(const ConnectionView& connection);
-  void draw_avatar_settings(Scene& scene);
-  void draw_bone_table(Scene& scene);
-  void draw_status_line(const Scene& scene);
-  void draw_help_panel();
-  // Workflow panels (viewer/panel_*.cpp).
-  void draw_main_menu(const Scene& scene);
-  void draw_file_popups(const Scene& scene);
-  void draw_timeline_panel(const Scene& scene);
-  void draw_curves_panel(const Scene& scene);
-  void refresh_browser();
-  float menu_height() const;
-  float timeline_height() const;
-  float top_margin() const { return menu_height() + 8.0f; }
   void handle_playback_keys(const Scene& scene);
+  void draw_panels(Scene& scene, const ConnectionView& connection);
   void capture_screenshot();
-  void draw_labels(const Scene& scene, const glm::mat4& view_proj);
-  void frame_hand(const Scene& scene, Side side);
-  void update_follow(const Scene& scene);
-  void update_view_rect();
-  float view_aspect() const;
-  static float bone_table_width(float display_width) {
-    return std::min(720.0f, display_width * 0.56f);
-  }
-  static float side_panel_width(float display_width) {
-    return std::min(370.0f, display_width * 0.45f);
-  }
-  static float status_line_height();
 
   RenderBackend& backend_;
   ViewerSettings settings_;
-  OrbitCamera camera_;
-  SceneRenderer renderer_;
+  ScreenLayout layout_;
+  CameraRig rig_{settings_, layout_};
+  AvatarLayer avatars_;
   UiRequests requests_;
   FrameTimings timings_;
   ImGuiContext* imgui_ = nullptr;
   bool initialised_ = false;
-  bool camera_pending_ = true;  // apply settings_.camera on the first frame with a scene
-  glm::vec3 follow_offset_{0.0f};
-  bool follow_active_ = false;
   float smoothed_dt_ = 1.0f / 60.0f;
   std::uint64_t frame_number_ = 0;
-  glm::vec4 view_rect_{0.0f, 0.0f, 1.0f, 1.0f};  // 3D view in display coordinates: x, y, w, h
-
-  // Connection panel edit buffers.
-  char host_buffer_[128] = "127.0.0.1";
-  int port_value_ = 7001;
-  bool port_edited_ = false;
-  char record_buffer_[256] = "recording.bvh";
-  bool connection_fields_loaded_ = false;
-
-  // Bone table.
-  ImGuiTextFilter filter_;
-  std::vector<int> table_rows_;  // display order: row indices (sorted)
-  bool scroll_to_selection_ = false;
-
-  // Label placement, reused every frame.
-  struct LabelItem {
-    ImVec2 anchor;
-    const char* text;
-    ImU32 colour;
-    int priority;  // lower first
-    bool dim;
-    int order;  // submission order, the tie-break of the sort
-  };
-  std::vector<LabelItem> label_items_;
-  std::vector<ImVec4> placed_rects_;  // x0, y0, x1, y1
-
-  // File menu: Open dialog (path field + a small browser), export paths, messages.
-  char open_buffer_[1024] = "";
-  std::string browse_dir_;
-  std::vector<std::pair<std::string, bool>> browse_entries_;  // name, is a directory
-  std::string browse_error_;
-  bool open_dialog_requested_ = false, export_dialog_requested_ = false;
-  int export_kind_ = 0;  // 0: screenshot, 1: CSV
-  char screenshot_buffer_[1024] = "mocap-viewer.png";
-  char csv_buffer_[1024] = "angles.csv";
-  bool csv_whole_clip_ = true, csv_positions_ = false;
-  int shown_error_serial_ = 0;
   std::string pending_screenshot_;
   std::string message_;
   int screenshot_count_ = 0;
-  // Curves panel: the selected bone over the clip, extracted when the selection changes.
-  std::optional<ClipCurves> clip_curves_;
-  const Clip* curves_clip_ = nullptr;
-  std::size_t curves_frames_ = 0;
-  int curves_joint_ = -1;
-  // Timeline: in/out edit fields.
-  int in_edit_ = 0, out_edit_ = 0;
-};
 
-// The panels' window flags: saved in imgui.ini only when the settings name one (window mode).
-inline ImGuiWindowFlags panel_window_flags(const ViewerSettings& settings) {
-  return settings.imgui_ini.empty() ? ImGuiWindowFlags_NoSavedSettings : ImGuiWindowFlags_None;
-}
+  // The panels, drawn in this order.
+  ConnectionPanel connection_panel_;
+  SettingsPanel settings_panel_;
+  BoneTable bone_table_;
+  TimelinePanel timeline_;
+  CurvesPanel curves_;
+  FileMenu file_menu_;
+};
 
 // Writes RGBA rows (top row first) as a PNG. False and `error` on failure.
 bool write_png(const std::filesystem::path& path, const std::vector<unsigned char>& rgba,

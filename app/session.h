@@ -1,0 +1,67 @@
+// A window session's data side: the scene, the sources that fill it (PlaybackSource for a
+// file, LiveSource for a stream, a BackgroundLoad for File > Open), the Connection panel's
+// view and the user's settings file. Every frame it advances the sources (update) and then
+// applies what the viewer asked for (apply); it never draws. The main loop in
+// app/viewer_window.cpp is the viewer and this, side by side.
+#pragma once
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/live_source.h"
+#include "app/playback_source.h"
+#include "app/settings.h"
+#include "app/viewer_options.h"
+#include "viewer/scene.h"
+#include "viewer/viewer_types.h"
+
+namespace mocap::app {
+
+class Session {
+ public:
+  // `settings_path`: the settings.ini this run reads and saves (none for screenshots);
+  // `user` its contents.
+  Session(std::optional<std::filesystem::path> settings_path, Settings user);
+
+  // Avatar 0 from FILE (or the Neuron T-pose), the start options, --select and --trail.
+  // Returns 0, or the exit code after printing the error.
+  int open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& settings);
+  // The live source of this run (--connect / --demo connect at once; a window always has
+  // one; a plain screenshot none) and --record. 0 or the exit code after printing the error.
+  int start_live(const ViewerOptions& o, const viewer::ViewerSettings& settings);
+
+  // One frame before the viewer draws: a finished background open, file playback, new live
+  // frames. True when the camera should frame the scene again (avatars came or went, or
+  // their arrangement changed).
+  bool update(double dt, viewer::ViewerSettings& settings);
+  // What the viewer asked for this frame: connection, playback, files, exports, trail.
+  void apply(const viewer::UiRequests& req, viewer::ViewerSettings& settings);
+  // --headless --screenshot: waits for the first live frames (and --duration more of the
+  // stream). 0 or the exit code after printing the error.
+  int wait_for_live(const ViewerOptions& o, viewer::ViewerSettings& settings);
+  // File playback only (the screenshot's fixed clock).
+  void step_playback(double dt);
+  // Saves what the session ended with into the settings file (if this run has one).
+  void save(const viewer::ViewerSettings& settings) const;
+
+  viewer::Scene& scene() { return scene_; }
+  viewer::ConnectionView& connection() { return connection_; }
+  LiveSource* live() { return live_.get(); }
+
+ private:
+  void finish_background_load(viewer::ViewerSettings& settings);
+  void start_open(const std::string& path);
+
+  std::optional<std::filesystem::path> settings_path_;
+  Settings user_;
+  viewer::Scene scene_;
+  viewer::ConnectionView connection_;  // without a live source: shows "disconnected"
+  PlaybackSource playback_;
+  std::unique_ptr<LiveSource> live_;
+  BackgroundLoad loader_;
+  std::size_t framed_avatars_ = 1;
+  bool framed_side_by_side_ = true;
+};
+
+}  // namespace mocap::app

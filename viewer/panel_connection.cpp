@@ -1,0 +1,177 @@
+// The Connection panel: host, port, protocol and connect; the live state in detail, network
+// and sensor health; recording. Plain ImGui over the ConnectionView the app fills.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "viewer/panels.h"
+
+namespace mocap::viewer {
+
+void ConnectionPanel::draw(PanelContext& ctx) {
+  const ConnectionView& c = ctx.connection;
+  UiRequests& requests = ctx.requests;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(8, ctx.layout.top_margin()), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(ScreenLayout::side_panel_width(display.x), 0),
+                           ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Connection", &ctx.settings.panels.connection,
+                    panel_window_flags(ctx.settings))) {
+    ImGui::End();
+    return;
+  }
+  if (!fields_loaded_) {
+    std::snprintf(host_buffer_, sizeof host_buffer_, "%s", c.host.c_str());
+    port_value_ = c.port;
+    if (!c.record_path.empty())
+      std::snprintf(record_buffer_, sizeof record_buffer_, "%s", c.record_path.c_str());
+    fields_loaded_ = true;
+  }
+  const bool live = c.state == ConnectionView::State::Connected ||
+                    c.state == ConnectionView::State::Connecting ||
+                    c.state == ConnectionView::State::Retrying;
+  if (ImGui::InputText("host", host_buffer_, sizeof host_buffer_)) requests.host = host_buffer_;
+  if (ImGui::InputInt("port", &port_value_)) {
+    port_value_ = std::clamp(port_value_, 1, 65535);
+    requests.port = port_value_;
+  }
+  int protocol = c.udp ? 1 : 0;
+  if (ImGui::RadioButton("TCP", &protocol, 0)) requests.udp = false;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("UDP", &protocol, 1)) requests.udp = true;
+  ImGui::SameLine(0, 20);
+  if (!live) {
+    if (ImGui::Button("Connect")) requests.connect = true;
+  } else if (ImGui::Button("Disconnect")) {
+    requests.disconnect = true;
+  }
+  const ImVec4 state_colour =
+      c.state == ConnectionView::State::Connected  ? ImVec4(0.4f, 0.9f, 0.4f, 1)
+      : c.state == ConnectionView::State::Error    ? ImVec4(1, 0.4f, 0.35f, 1)
+      : c.state == ConnectionView::State::Retrying ? ImVec4(1, 0.7f, 0.3f, 1)
+                                                   : ImVec4(0.8f, 0.8f, 0.8f, 1);
+  ImGui::TextColored(state_colour, "%.*s", static_cast<int>(to_string(c.state).size()),
+                     to_string(c.state).data());
+  if (!c.available) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(no live client in this run)");
+  }
+  if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", c.error.c_str());
+  if (c.available) draw_live_state(c);
+  ImGui::Text("%.1f frames/s  %.1f kB/s", c.frames_per_second, c.bytes_per_second / 1000.0);
+  if (c.available) draw_network_health(c);
+  ImGui::Text("%llu frames, %llu bytes", static_cast<unsigned long long>(c.frames_total),
+              static_cast<unsigned long long>(c.bytes_total));
+  ImGui::Text("format: %s", c.format.empty() ? "-" : c.format.c_str());
+  ImGui::Text("layout: %s", c.layout.empty() ? "-" : c.layout.c_str());
+  if (c.bad_frames.empty()) {
+    ImGui::TextDisabled("bad frames: none");
+  } else {
+    ImGui::TextUnformatted("bad frames:");
+    for (const auto& [kind, count] : c.bad_frames)
+      ImGui::BulletText("%s: %llu", kind.c_str(), static_cast<unsigned long long>(count));
+  }
+  if (c.avatars.empty()) {
+    ImGui::TextDisabled("avatars: none");
+  } else {
+    ImGui::TextUnformatted("avatars:");
+    for (const std::string& a : c.avatars) ImGui::BulletText("%s", a.c_str());
+  }
+  if (c.available) draw_sensor_flags(c);
+  draw_recording(ctx);
+  ImGui::End();
+}
+
+void ConnectionPanel::draw_live_state(const ConnectionView& c) {
+  if (!c.reason.empty() && c.reason != c.error) ImGui::TextDisabled("%s", c.reason.c_str());
+  if (c.state == ConnectionView::State::Retrying && c.retry_in_s >= 0.0) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "next try in %.1f s", c.retry_in_s);
+  }
+  if (c.since_last_frame_s < 0.0) {
+    ImGui::TextDisabled("no frame yet");
+  } else {
+    // A stream that stalls shows at once: the age of the last frame turns orange.
+    const bool stale = c.stalled || c.since_last_frame_s > 0.5;
+    if (c.stalled) {
+      ImGui::TextColored(ImVec4(1, 0.45f, 0.3f, 1), "STALLED: connected, no data");
+      ImGui::SameLine();
+    }
+    ImGui::TextColored(stale ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
+                       "last frame %.2f s ago", c.since_last_frame_s);
+  }
+}
+
+void ConnectionPanel::draw_network_health(const ConnectionView& c) {
+  ImGui::SameLine();
+  const bool trouble = c.late_frames > 0 || c.missing_frames > 0;
+  ImGui::TextColored(trouble ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
+                     "| late %llu  missing %llu", static_cast<unsigned long long>(c.late_frames),
+                     static_cast<unsigned long long>(c.missing_frames));
+  if (c.inter_arrival_ms.empty()) return;
+  // Inter-arrival times of the last frames: a flat line at the frame period is a healthy
+  // stream; spikes are late frames (Wi-Fi, a busy sender), a comb is bursts.
+  float top = 0.0f;
+  for (float v : c.inter_arrival_ms) top = std::max(top, v);
+  top = std::max({top * 1.1f, static_cast<float>(c.median_inter_arrival_ms) * 2.0f, 1.0f});
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "inter-arrival, median %.1f ms (max %.0f)",
+                c.median_inter_arrival_ms, top / 1.1f);
+  ImGui::PlotLines("##arrivals", c.inter_arrival_ms.data(),
+                   static_cast<int>(c.inter_arrival_ms.size()), 0, overlay, 0.0f, top,
+                   ImVec2(ImGui::GetContentRegionAvail().x, 48));
+}
+
+void ConnectionPanel::draw_sensor_flags(const ConnectionView& c) {
+  if (!c.sensor_health) return;
+  if (c.sensor_flags.empty()) {
+    ImGui::TextColored(ImVec4(0.4f, 0.9f, 0.4f, 1), "sensors: all ok");
+    return;
+  }
+  ImGui::TextColored(ImVec4(1, 0.45f, 0.45f, 1), "sensors to check:");
+  for (const ConnectionView::SensorFlag& f : c.sensor_flags) {
+    const ImVec4 colour = f.jump ? ImVec4(1, 0.45f, 0.45f, 1) : ImVec4(0.95f, 0.55f, 1, 1);
+    ImGui::Bullet();
+    ImGui::SameLine();
+    if (c.avatars.size() > 1)
+      ImGui::TextColored(colour, "avatar %d  %s  %s (%.1f s)", f.avatar, f.label.c_str(),
+                         f.jump ? "jumping" : "frozen", f.for_s);
+    else
+      ImGui::TextColored(colour, "%s  %s (%.1f s)", f.label.c_str(), f.jump ? "jumping" : "frozen",
+                         f.for_s);
+  }
+}
+
+void ConnectionPanel::draw_recording(PanelContext& ctx) {
+  const ConnectionView& c = ctx.connection;
+  ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
+  if (!c.recording) {
+    if (ImGui::Button("Start recording")) {
+      ctx.requests.record_start = true;
+      ctx.requests.record_path = record_buffer_;
+    }
+  } else {
+    if (ImGui::Button("Stop recording")) ctx.requests.record_stop = true;
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC");
+  }
+  if (!c.available) return;
+  if (c.recording) {
+    ImGui::SameLine();
+    if (c.record_waiting)
+      ImGui::TextDisabled("waiting for the first frame");
+    else
+      ImGui::Text("%.1f s  %llu frames", c.record_elapsed_s,
+                  static_cast<unsigned long long>(c.record_frames));
+  }
+  if (!c.record_error.empty())
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "recording failed: %s", c.record_error.c_str());
+  if (!c.recording && !c.last_take.empty()) {
+    ImGui::TextDisabled("last take: %s (%llu frames)", c.last_take.c_str(),
+                        static_cast<unsigned long long>(c.record_frames));
+    if (ImGui::Button("Open take")) ctx.requests.open_take = c.last_take;
+  }
+}
+
+}  // namespace mocap::viewer

@@ -1,0 +1,249 @@
+// The Settings panel (rotation order, skeleton, units, labels, camera, avatars, panels), the
+// status line along the bottom and the Help panel.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "viewer/camera_rig.h"
+#include "viewer/panels.h"
+
+namespace mocap::viewer {
+namespace {
+
+const char* overlay_name(OverlayMode m) {
+  switch (m) {
+    case OverlayMode::None:
+      return "none";
+    case OverlayMode::Sensor:
+      return "sensor ID";
+    case OverlayMode::Id:
+      return "bone ID";
+    case OverlayMode::Name:
+      return "name";
+  }
+  return "?";
+}
+
+const char* camera_name(CameraPreset p) {
+  switch (p) {
+    case CameraPreset::Front:
+      return "front";
+    case CameraPreset::Side:
+      return "side";
+    case CameraPreset::Top:
+      return "top";
+    case CameraPreset::LeftHand:
+      return "left hand";
+    case CameraPreset::RightHand:
+      return "right hand";
+  }
+  return "?";
+}
+
+}  // namespace
+
+void SettingsPanel::draw(PanelContext& ctx) {
+  Scene& scene = ctx.scene;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  // Bottom-left, above the status line; the connection panel takes the top-left.
+  const float bottom = display.y - 8.0f -
+                       (ctx.settings.panels.status ? ctx.layout.status_line_height() : 0.0f) -
+                       (ctx.settings.panels.timeline ? ctx.layout.timeline_height() : 0.0f);
+  ImGui::SetNextWindowPos(ImVec2(8, bottom), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowSize(ImVec2(ScreenLayout::side_panel_width(display.x), 0),
+                           ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Settings", &ctx.settings.panels.settings, panel_window_flags(ctx.settings))) {
+    ImGui::End();
+    return;
+  }
+  char order_name[8];
+  std::snprintf(order_name, sizeof order_name, "%.*s",
+                static_cast<int>(to_string(ctx.settings.order).size()),
+                to_string(ctx.settings.order).data());
+  if (ImGui::BeginCombo("rotation order", order_name)) {
+    for (EulerOrder o : kAllEulerOrders) {
+      char name[8];
+      std::snprintf(name, sizeof name, "%.*s", static_cast<int>(to_string(o).size()),
+                    to_string(o).data());
+      if (ImGui::Selectable(name, o == ctx.settings.order)) {
+        ctx.settings.order = o;
+        ctx.requests.order = o;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  int variant = static_cast<int>(ctx.settings.variant);
+  if (ImGui::Combo("skeleton", &variant, "Axis Neuron\0Axis Studio\0")) {
+    ctx.settings.variant = static_cast<NeuronVariant>(variant);
+    ctx.requests.variant = ctx.settings.variant;
+  }
+  int units = static_cast<int>(ctx.settings.units);
+  ImGui::TextUnformatted("units");
+  ImGui::SameLine(110);
+  ImGui::RadioButton("cm", &units, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("m", &units, 1);
+  ctx.settings.units = static_cast<Units>(units);
+  int overlay = static_cast<int>(ctx.settings.overlay);
+  ImGui::TextUnformatted("labels");
+  ImGui::SameLine(110);
+  ImGui::RadioButton("sensor", &overlay, static_cast<int>(OverlayMode::Sensor));
+  ImGui::SameLine();
+  ImGui::RadioButton("ID", &overlay, static_cast<int>(OverlayMode::Id));
+  ImGui::SameLine();
+  ImGui::RadioButton("name", &overlay, static_cast<int>(OverlayMode::Name));
+  ImGui::SameLine();
+  ImGui::RadioButton("none", &overlay, static_cast<int>(OverlayMode::None));
+  ctx.settings.overlay = static_cast<OverlayMode>(overlay);
+  ImGui::SetCursorPosX(110);
+  ImGui::Checkbox("body", &ctx.settings.overlay_body);
+  ImGui::SameLine();
+  ImGui::Checkbox("hands", &ctx.settings.overlay_hands);
+  draw_camera_settings(ctx);
+  if (scene.avatars.size() > 1) draw_avatar_settings(ctx);
+  ImGui::Separator();
+  ImGui::Checkbox("connection", &ctx.settings.panels.connection);
+  ImGui::SameLine();
+  ImGui::Checkbox("bones", &ctx.settings.panels.bones);
+  ImGui::SameLine();
+  ImGui::Checkbox("status", &ctx.settings.panels.status);
+  ImGui::SameLine();
+  ImGui::Checkbox("help", &ctx.settings.panels.help);
+  ImGui::End();
+}
+
+// The camera presets, follow and frame.
+void SettingsPanel::draw_camera_settings(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
+  ImGui::Separator();
+  ImGui::TextUnformatted("camera");
+  ImGui::SameLine(110);
+  const CameraPreset presets[] = {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top,
+                                  CameraPreset::LeftHand, CameraPreset::RightHand};
+  const char* labels[] = {"front", "side", "top", "L hand", "R hand"};
+  for (int i = 0; i < 5; ++i) {
+    if (i) ImGui::SameLine();
+    if (ImGui::SmallButton(labels[i])) ctx.camera.apply_preset(presets[i], scene);
+  }
+  ImGui::SetCursorPosX(110);
+  ImGui::Checkbox("follow hips", &ctx.settings.follow_hips);
+  ImGui::SameLine();
+  if (ImGui::SmallButton("frame (F)")) ctx.camera.frame_all(scene);
+}
+
+void SettingsPanel::draw_avatar_settings(PanelContext& ctx) {
+  Scene& scene = ctx.scene;
+  ImGui::Separator();
+  const int count = static_cast<int>(scene.avatars.size());
+  const int current = std::clamp(scene.selected_avatar, 0, count - 1);
+  char preview[64];
+  std::snprintf(preview, sizeof preview, "%d: %s", current,
+                scene.avatars[static_cast<std::size_t>(current)].name.c_str());
+  if (ImGui::BeginCombo("avatar", preview)) {
+    for (int a = 0; a < count; ++a) {
+      char item[64];
+      std::snprintf(item, sizeof item, "%d: %s", a,
+                    scene.avatars[static_cast<std::size_t>(a)].name.c_str());
+      if (ImGui::Selectable(item, a == current)) select_joint(scene, a, -1);
+    }
+    ImGui::EndCombo();
+  }
+  int arrangement = ctx.settings.avatars_side_by_side ? 0 : 1;
+  ImGui::TextUnformatted("avatars");
+  ImGui::SameLine(110);
+  ImGui::RadioButton("side by side", &arrangement, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("in place", &arrangement, 1);
+  ctx.settings.avatars_side_by_side = arrangement == 0;
+}
+
+void StatusLine::draw(PanelContext& ctx) {
+  const Scene& scene = ctx.scene;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  const float h = ctx.layout.status_line_height();
+  ImGui::SetNextWindowPos(ImVec2(0, display.y - h), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(display.x, h), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
+  if (ImGui::Begin("##status", nullptr, flags)) {
+    char timing[64];
+    if (ctx.settings.deterministic)
+      std::snprintf(timing, sizeof timing, "fixed clock 60 fps");
+    else
+      std::snprintf(timing, sizeof timing, "%.1f fps  %.2f ms", 1.0 / ctx.smoothed_dt,
+                    ctx.smoothed_dt * 1000.0);
+    std::size_t joints = 0;
+    for (const Avatar& av : scene.avatars) joints += av.skeleton.joints.size();
+    ImGui::Text("%s", scene.source.c_str());
+    if (scene.frame_count > 0) {
+      ImGui::SameLine();
+      ImGui::Text("| frame %zu/%zu %s", scene.frame_index, scene.frame_count,
+                  scene.playing ? "playing" : "paused");
+    }
+    ImGui::SameLine();
+    ImGui::Text("| %s | camera %s%s | labels %s | %zu avatar%s, %zu joints", timing,
+                camera_name(ctx.settings.camera), ctx.settings.follow_hips ? " (follow)" : "",
+                overlay_name(ctx.settings.overlay), scene.avatars.size(),
+                scene.avatars.size() == 1 ? "" : "s", joints);
+    if (scene.selected_joint >= 0 && !scene.avatars.empty()) {
+      const Avatar& av = scene.avatars[static_cast<std::size_t>(
+          std::clamp(scene.selected_avatar, 0, static_cast<int>(scene.avatars.size()) - 1))];
+      if (scene.selected_joint < static_cast<int>(av.skeleton.joints.size())) {
+        ImGui::SameLine();
+        ImGui::Text(
+            "| selected %s",
+            av.skeleton.joints[static_cast<std::size_t>(scene.selected_joint)].name.c_str());
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void HelpPanel::draw(PanelContext& ctx) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_FirstUseEver,
+                          ImVec2(0.5f, 0.5f));
+  if (!ImGui::Begin("Help", &ctx.settings.panels.help,
+                    panel_window_flags(ctx.settings) | ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return;
+  }
+  static constexpr const char* kShortcuts[][2] = {
+      {"left drag", "rotate the camera"},
+      {"right / middle drag", "pan"},
+      {"wheel", "zoom"},
+      {"left click", "select the bone under the mouse (and its table row)"},
+      {"F", "frame the skeleton"},
+      {"1 / 2 / 3", "front / side / top view"},
+      {"4 or L / 5 or R", "left hand / right hand close-up"},
+      {"H", "follow the hips on / off"},
+      {"N", "cycle labels: sensor ID, bone ID, name, none"},
+      {"C / S / B / T", "connection / settings / bones / status panel"},
+      {"F1 or /", "this help"},
+      {"Space", "pause / play (file playback)"},
+      {"Left / Right", "previous / next frame (hold to repeat)"},
+      {"Home / End", "go to the in / out frame"},
+      {"I / O", "set the in / out frame to the current frame"},
+      {"Ctrl+O", "open a .bvh file (or drop one on the window)"},
+      {"F12", "save a screenshot (mocap-viewer-NNN.png)"},
+      {"Esc", "clear the selection"},
+      {"Q", "quit"},
+  };
+  if (ImGui::BeginTable("help_table", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+    for (const auto& [keys, action] : kShortcuts) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(keys);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(action);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TextDisabled("Mouse and keys reach the camera only when no panel has focus.");
+  ImGui::End();
+}
+
+}  // namespace mocap::viewer
