@@ -131,6 +131,7 @@ int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& se
     live_->handle(record, settings);
   }
   apply_settings_to_connection(user_, connection_);
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
   return 0;
@@ -175,6 +176,7 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
     add_recent_file(user_, std::filesystem::absolute(path).string());
     settings.recent_files = user_.recent_files;
     scene_.file.message = "opened " + path;
+    reframe_ = true;  // a new file: frame its actor in the view
     if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
   } else if (load_error == "cancelled") {
     scene_.file.message = "cancelled opening " + path;
@@ -188,17 +190,20 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
 bool Session::update(double dt, viewer::ViewerSettings& settings) {
   finish_background_load(settings);
   step_playback(dt);
-  if (!live_) return false;
   // New live frames: the curves and the trail follow them (at their receive time).
-  if (live_->update(scene_, settings, connection_) > 0)
+  if (live_ && live_->update(scene_, settings, connection_) > 0)
     scene_.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
-  // More avatars (or another arrangement): frame them all again.
-  if (scene_.avatars.size() == framed_avatars_ &&
-      settings.avatars_side_by_side == framed_side_by_side_)
-    return false;
+  // A new actor (a file, the live stream taking over, avatars coming or going, another
+  // arrangement): frame them all again, so none starts off screen.
+  const bool changed = reframe_ || scene_.source != framed_source_ ||
+                       scene_.avatars.size() != framed_avatars_ ||
+                       settings.avatars_side_by_side != framed_side_by_side_;
+  if (!changed) return false;
+  reframe_ = false;
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
-  return framed_avatars_ > 1;
+  return true;
 }
 
 void Session::start_open(const std::string& path) {

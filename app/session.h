@@ -32,8 +32,8 @@ class Session {
   int start_live(const ViewerOptions& o, const viewer::ViewerSettings& settings);
 
   // One frame before the viewer draws: a finished background open, file playback, new live
-  // frames. True when the camera should frame the scene again (avatars came or went, or
-  // their arrangement changed).
+  // frames. True when the camera should frame the scene again (a file opened, the live
+  // stream took over, avatars came or went, their arrangement changed).
   bool update(double dt, viewer::ViewerSettings& settings);
   // What the viewer asked for this frame: connection, playback, files, exports, trail.
   void apply(const viewer::UiRequests& req, viewer::ViewerSettings& settings);
@@ -60,6 +60,8 @@ class Session {
   PlaybackSource playback_;
   std::unique_ptr<LiveSource> live_;
   BackgroundLoad loader_;
+  std::string framed_source_;
+  bool reframe_ = false;
   std::size_t framed_avatars_ = 1;
   bool framed_side_by_side_ = true;
 };

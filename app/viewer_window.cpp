@@ -111,6 +111,9 @@ int write_screenshot(Session& session, viewer::Viewer& view, const ViewerOptions
     return 1;
   }
   std::printf("wrote %s (%dx%d)\n", o.screenshot.c_str(), size.x, size.y);
+  // The 3D view's rectangle (pixels, origin top-left), for scripts that check the framing.
+  const glm::vec4& r = view.view_rect();
+  std::printf("view: %.0f %.0f %.0f %.0f\n", r.x, r.y, r.z, r.w);
   return 0;
 }
 

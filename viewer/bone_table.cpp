@@ -146,13 +146,8 @@ void draw_value_cells(const Avatar& av, const Joint& joint, JointAlert alert,
 
 void BoneTable::draw(PanelContext& ctx) {
   Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float status_h = ctx.settings.panels.status ? ctx.layout.status_line_height() : 0.0f;
-  const float width = ScreenLayout::bone_table_width(display.x);
-  const float top = ctx.layout.top_margin();
-  ImGui::SetNextWindowPos(ImVec2(display.x - width - 8, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(width, display.y - 8 - top - status_h), ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Bones", &ctx.settings.panels.bones, panel_window_flags(ctx.settings))) {
+  if (ctx.layout.bones.empty()) return;
+  if (!begin_docked("Bones", &ctx.settings.panels.bones, ctx.layout.bones)) {
     ImGui::End();
     return;
   }

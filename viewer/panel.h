@@ -26,11 +26,6 @@ struct PanelContext {
   float smoothed_dt = 1.0f / 60.0f;
 };
 
-// The panels' window flags: saved in imgui.ini only when the settings name one (window mode).
-inline ImGuiWindowFlags panel_window_flags(const ViewerSettings& settings) {
-  return settings.imgui_ini.empty() ? ImGuiWindowFlags_NoSavedSettings : ImGuiWindowFlags_None;
-}
-
 // Selects a joint of an avatar (-1: none).
 inline void select_joint(Scene& scene, int avatar, int joint) {
   scene.selected_avatar = avatar;

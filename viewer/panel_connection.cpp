@@ -12,12 +12,8 @@ namespace mocap::viewer {
 void ConnectionPanel::draw(PanelContext& ctx) {
   const ConnectionView& c = ctx.connection;
   UiRequests& requests = ctx.requests;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(8, ctx.layout.top_margin()), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(ScreenLayout::side_panel_width(display.x), 0),
-                           ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Connection", &ctx.settings.panels.connection,
-                    panel_window_flags(ctx.settings))) {
+  if (ctx.layout.connection.empty()) return;
+  if (!begin_docked("Connection", &ctx.settings.panels.connection, ctx.layout.connection)) {
     ImGui::End();
     return;
   }

@@ -94,15 +94,8 @@ void plot_channels(ImDrawList* dl, const Samples& s, const PlotFrame& f, int cou
 
 void CurvesPanel::draw(PanelContext& ctx) {
   const Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float view_w = ctx.layout.view_rect().z;
-  ImGui::SetNextWindowPos(ImVec2(std::max(8.0f, view_w - std::min(460.0f, view_w * 0.5f) - 8.0f),
-                                 ctx.layout.top_margin()),
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(
-      ImVec2(std::min(460.0f, view_w * 0.5f), std::min(230.0f, display.y * 0.35f)),
-      ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Curves", &ctx.settings.panels.curves, panel_window_flags(ctx.settings))) {
+  if (ctx.layout.curves.empty()) return;
+  if (!begin_docked("Curves", &ctx.settings.panels.curves, ctx.layout.curves)) {
     ImGui::End();
     return;
   }

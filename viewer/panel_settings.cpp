@@ -45,15 +45,8 @@ const char* camera_name(CameraPreset p) {
 
 void SettingsPanel::draw(PanelContext& ctx) {
   Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  // Bottom-left, above the status line; the connection panel takes the top-left.
-  const float bottom = display.y - 8.0f -
-                       (ctx.settings.panels.status ? ctx.layout.status_line_height() : 0.0f) -
-                       (ctx.settings.panels.timeline ? ctx.layout.timeline_height() : 0.0f);
-  ImGui::SetNextWindowPos(ImVec2(8, bottom), ImGuiCond_FirstUseEver, ImVec2(0.0f, 1.0f));
-  ImGui::SetNextWindowSize(ImVec2(ScreenLayout::side_panel_width(display.x), 0),
-                           ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Settings", &ctx.settings.panels.settings, panel_window_flags(ctx.settings))) {
+  if (ctx.layout.settings.empty()) return;
+  if (!begin_docked("Settings", &ctx.settings.panels.settings, ctx.layout.settings)) {
     ImGui::End();
     return;
   }
@@ -160,10 +153,9 @@ void SettingsPanel::draw_avatar_settings(PanelContext& ctx) {
 
 void StatusLine::draw(PanelContext& ctx) {
   const Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float h = ctx.layout.status_line_height();
-  ImGui::SetNextWindowPos(ImVec2(0, display.y - h), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(display.x, h), ImGuiCond_Always);
+  const Rect& r = ctx.layout.status;
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
@@ -203,11 +195,8 @@ void StatusLine::draw(PanelContext& ctx) {
 }
 
 void HelpPanel::draw(PanelContext& ctx) {
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_FirstUseEver,
-                          ImVec2(0.5f, 0.5f));
-  if (!ImGui::Begin("Help", &ctx.settings.panels.help,
-                    panel_window_flags(ctx.settings) | ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (ctx.layout.help.empty()) return;
+  if (!begin_docked("Help", &ctx.settings.panels.help, ctx.layout.help)) {
     ImGui::End();
     return;
   }

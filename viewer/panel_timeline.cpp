@@ -14,15 +14,9 @@ namespace mocap::viewer {
 
 void TimelinePanel::draw(PanelContext& ctx) {
   const Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const float h = ctx.layout.timeline_height();
-  const float status_h = ctx.settings.panels.status ? ctx.layout.status_line_height() : 0.0f;
-  const float width =
-      ctx.settings.panels.bones
-          ? std::max(200.0f, display.x - ScreenLayout::bone_table_width(display.x) - 16.0f)
-          : display.x;
-  ImGui::SetNextWindowPos(ImVec2(0, display.y - status_h - h), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(width, h), ImGuiCond_Always);
+  const Rect& r = ctx.layout.timeline;
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                                  ImGuiWindowFlags_NoSavedSettings |
                                  ImGuiWindowFlags_NoBringToFrontOnFocus;

@@ -102,6 +102,7 @@ bool Viewer::init(std::string& error) {
   style.WindowRounding = 3.0f;
   style.WindowBorderSize = 0.0f;
   style.Colors[ImGuiCol_WindowBg].w = 0.90f;
+  layout_.register_ini_handler();  // before the first frame loads imgui.ini
   backend_.imgui_init();
   if (!ImGui_ImplOpenGL3_Init("#version 330 core")) {
     error = "ImGui OpenGL3 backend failed to initialise";
@@ -142,7 +143,8 @@ void Viewer::draw_panels(Scene& scene, const ConnectionView& connection) {
   if (open.menu) file_menu_.draw_menu_bar(ctx);
   if (open.timeline) timeline_.draw(ctx);
   if (open.curves) curves_.draw(ctx);
-  if (open.help) HelpPanel::draw(ctx);  // after the panels: on top of them
+  if (open.help) HelpPanel::draw(ctx);
+  layout_.draw_splitters();
   file_menu_.draw_popups(ctx);
 }
 
