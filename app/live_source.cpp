@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "app/demo_source.h"
@@ -296,7 +297,8 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   char text[160];
   std::size_t avatars = 0;
   for (const AvatarInfo& a : s.avatars) avatars += a.seen ? 1 : 0;
-  v.avatars.resize(avatars);
+  const RecorderStatus& rec = s.recorder;
+  v.avatars.resize(avatars + rec.take_count);
   row = 0;
   for (std::size_t a = 0; a < s.avatars.size(); ++a) {
     const AvatarInfo& info = s.avatars[a];
@@ -305,6 +307,25 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
                                 info.name[0] ? info.name.data() : "(no name)",
                                 static_cast<unsigned long long>(info.frames), info.value_count);
     v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
+  }
+  // Each take of the recording, where the operator looks: its avatar, count and trouble.
+  for (std::uint32_t i = 0; i < rec.take_count; ++i) {
+    const TakeStatus& t = rec.takes[i];
+    const char* name = std::strrchr(t.path.data(), '/');
+    const int n = std::snprintf(
+        text, sizeof text, "take %s (avatar %u): %llu frames, %llu on disk%s%s",
+        name ? name + 1 : t.path.data(), t.avatar, static_cast<unsigned long long>(t.frames),
+        static_cast<unsigned long long>(t.frames_on_disk), t.overflow ? ", FRAMES REFUSED" : "",
+        t.error[0] ? ", FAILED" : "");
+    v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
+  }
+  if (s.stall == Stall::NoBytes) {
+    v.reason.assign("stalled: no bytes for 1 s");
+  } else if (s.stall == Stall::NoValidFrames) {
+    const int n =
+        std::snprintf(text, sizeof text, "stalled: bytes arriving but no valid frame (%llu bytes)",
+                      static_cast<unsigned long long>(s.bytes_since_frame));
+    v.reason.assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
   }
 
   v.late_frames = s.late_frames;
@@ -324,9 +345,17 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   v.record_elapsed_s = r.elapsed_s;
   v.record_frames = r.frames_written;
   v.record_error.assign(r.error.data());
-  if (was_recording_ && !v.recording && r.frames_written > 0 && r.error[0] == '\0')
+  if (r.overflow > 0) {
+    char words[96];
+    const int n =
+        std::snprintf(words, sizeof words, "%s%llu frames refused: write queue full",
+                      r.error[0] ? "; " : "", static_cast<unsigned long long>(r.overflow));
+    v.record_error.append(words, static_cast<std::size_t>(std::clamp(n, 0, 95)));
+  }
+  // The take to open once the writer has closed it.
+  if (was_recording_ && !v.recording && !r.finishing && r.frames_written > 0 && r.error[0] == '\0')
     last_take_.assign(r.path.data());
-  was_recording_ = v.recording;
+  was_recording_ = v.recording || r.finishing;
   v.last_take = last_take_;
 }
 

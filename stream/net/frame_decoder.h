@@ -135,6 +135,7 @@ class FrameDecoder {
   void fail(DecodeError error, std::uint64_t offset, FrameSink& sink);
   void fail_text(bool frame_like, DecodeError error, std::uint64_t offset, FrameSink& sink);
   void fail_unrecognized(DecodeError error, std::uint64_t offset, FrameSink& sink);
+  void fail_line(DecodeError error, std::uint64_t offset, FrameSink& sink);
 
   Options options_;
   DecoderStats stats_;

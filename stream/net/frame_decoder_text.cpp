@@ -74,6 +74,15 @@ void FrameDecoder::decode_named(const std::uint8_t* line, std::size_t size, std:
   named_line_ = false;
 }
 
+// A rejected numbered line counts as its kind; a line that starts with a name and is no
+// valid frame is garbage (it may be no frame at all).
+void FrameDecoder::fail_line(DecodeError error, std::uint64_t offset, FrameSink& sink) {
+  if (named_line_)
+    fail_unrecognized(DecodeError::Garbage, offset, sink);
+  else
+    fail(error, offset, sink);
+}
+
 void FrameDecoder::decode_values(const std::uint8_t* line, std::size_t size, std::uint64_t offset,
                                  const TextHead& head, FrameSink& sink) {
   const std::size_t i = head.name_end, name_begin = head.name_begin;
@@ -91,7 +100,7 @@ void FrameDecoder::decode_values(const std::uint8_t* line, std::size_t size, std
       // the next one ("... 1.5 2<cut>0 Avatar00 ...").
       const std::size_t name_length = i - name_begin;
       if (end - at == name_length && std::memcmp(line + at, line + name_begin, name_length) == 0) {
-        fail(DecodeError::Truncated, offset, sink);
+        fail_line(DecodeError::Truncated, offset, sink);
         return;
       }
       fail_text(!named_line_ && is_textual(line + at, end - at), DecodeError::NotANumber,
@@ -99,14 +108,14 @@ void FrameDecoder::decode_values(const std::uint8_t* line, std::size_t size, std
       return;
     }
     case MotionLineResult::Status::NonFinite:
-      fail(DecodeError::NonFinite, offset + i + r.error_column, sink);
+      fail_line(DecodeError::NonFinite, offset + i + r.error_column, sink);
       return;
     case MotionLineResult::Status::TooMany:
-      fail(DecodeError::WrongCount, offset, sink);
+      fail_line(DecodeError::WrongCount, offset, sink);
       return;
   }
   if (!is_accepted(r.count)) {
-    fail(DecodeError::WrongCount, offset, sink);
+    fail_line(DecodeError::WrongCount, offset, sink);
     return;
   }
   if (named_line_) ++stats_.named_frames;

@@ -211,7 +211,9 @@ TEST_CASE("cut: the sender goes away mid-stream, retries back off and say why, i
                                     << " s); reason while down: '" << refused_reason << "'");
   client.stop_recording();
   loop.stop();
-  REQUIRE(wait_status(client, [](const ClientStatus& st) { return !st.recorder.recording; }));
+  REQUIRE(wait_status(client, [](const ClientStatus& st) {
+    return !st.recorder.recording && !st.recorder.finishing;
+  }));
   const Clip back = read_bvh_file(rec_path);
   CHECK(back.frame_count == 500);
 }
@@ -262,7 +264,9 @@ TEST_CASE("cut mid-frame (text): Truncated counted once, every whole frame recor
   CHECK(reason(s).find("retrying in") != std::string::npos);
   loop.stop();
   client.stop_recording();
-  REQUIRE(wait_status(client, [](const ClientStatus& st) { return !st.recorder.recording; }));
+  REQUIRE(wait_status(client, [](const ClientStatus& st) {
+    return !st.recorder.recording && !st.recorder.finishing;
+  }));
   const Clip back = read_bvh_file(rec_path);
   REQUIRE(back.frame_count == 80);
   for (std::size_t k = 0; k < 40; ++k) {
@@ -347,7 +351,9 @@ TEST_CASE("stall: no bytes for MOCAP_STALL_SECONDS (default 30), stalled shown, 
   CHECK(static_cast<double>(stall_loops) >= stall_elapsed * 60.0 * 0.85 - 2.0);
   loop.stop();
   client.stop_recording();
-  REQUIRE(wait_status(client, [](const ClientStatus& st) { return !st.recorder.recording; }));
+  REQUIRE(wait_status(client, [](const ClientStatus& st) {
+    return !st.recorder.recording && !st.recorder.finishing;
+  }));
   const Clip back = read_bvh_file(rec_path);
   REQUIRE(back.frame_count == kBefore + kAfter);
   for (std::size_t k = 0; k < kBefore + kAfter; k += 37)
@@ -456,7 +462,9 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
 
   client.stop_recording();
   REQUIRE(wait_status(
-      client, [](const ClientStatus& st) { return !st.recorder.recording; }, 30.0));
+      client,
+      [](const ClientStatus& st) { return !st.recorder.recording && !st.recorder.finishing; },
+      30.0));
   const Clip back = read_bvh_file(rec_path);
   CHECK(back.frame_count == end.total_frames);
   std::filesystem::remove(rec_path);  // hundreds of MB

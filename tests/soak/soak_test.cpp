@@ -146,7 +146,9 @@ TEST_CASE("1000 Hz for MOCAP_SOAK_SECONDS: no frame lost, no error, flat memory"
       10.0));
   const std::uint64_t recorded = st.recorder.frames_written;
   client.stop_recording();
-  REQUIRE(wait_for([&] { return !client.status().recorder.recording; }, 10.0));
+  REQUIRE(wait_for(
+      [&] { return !client.status().recorder.recording && !client.status().recorder.finishing; },
+      10.0));
 
   const std::size_t warm_index = std::min(rss.size() - 1, static_cast<std::size_t>(warmup_s));
   const long warm_kb = rss[warm_index];

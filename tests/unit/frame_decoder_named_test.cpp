@@ -56,7 +56,8 @@ TEST_CASE("a run of garbage counts once and all its bytes, numbered frames are u
   FrameDecoder d;
   Collect c;
   const std::string good = "0 Avatar00" + values_text(180, 1) + " ||\n";
-  const std::string garbage(5000, '\x01');
+  std::string garbage(4999, '\x01');
+  garbage += '\n';  // a run is discarded up to a line end
   feed(d, good + garbage + good, c);
   CHECK(c.frames.size() == 2);
   CHECK(d.stats().errors[static_cast<std::size_t>(DecodeError::Garbage)] == 1);
@@ -66,5 +67,5 @@ TEST_CASE("a run of garbage counts once and all its bytes, numbered frames are u
   feed(d, "hello world this is no frame||" + good, c);
   CHECK(c.frames.size() == 3);
   CHECK(d.stats().errors[static_cast<std::size_t>(DecodeError::Garbage)] == 2);
-  CHECK(d.stats().discarded_bytes == 5000 + 28);
+  CHECK(d.stats().discarded_bytes == 5000 + 30);
 }
