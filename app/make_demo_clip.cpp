@@ -5,13 +5,16 @@
 #include <exception>
 #include <string>
 
+#include "app/process_setup.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/model/demo_clip.h"
 
 int main(int argc, char** argv) {
+  mocap::app::prepare_process();
   std::string out = "demo.bvh";
   double seconds = 8.0, fps = 60.0;
   CLI::App cli{"mocap-make-demo-clip: write the procedural demo clip as a .bvh file"};
+  cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   cli.add_option("out", out, "output .bvh file (default demo.bvh)");
   cli.add_option("--seconds", seconds, "length of the loop in seconds (default 8)")
       ->check(CLI::Range(0.1, 600.0));

@@ -126,6 +126,11 @@ void add_recent_file(Settings& settings, const std::string& path) {
 }
 
 std::filesystem::path config_dir() {
+#ifdef _WIN32
+  // %APPDATA% (the roaming profile) is where Windows programs keep their settings.
+  if (const wchar_t* appdata = _wgetenv(L"APPDATA"); appdata && appdata[0] != L'\0')
+    return std::filesystem::path(appdata) / "mocap-viewer";
+#endif
   if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && xdg[0] == '/')
     return std::filesystem::path(xdg) / "mocap-viewer";
   if (const char* home = std::getenv("HOME"); home && home[0] != '\0')

@@ -9,6 +9,7 @@
 #include <exception>
 #include <thread>
 
+#include "app/process_setup.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
 
@@ -20,10 +21,12 @@ extern "C" void on_signal(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mocap::app::prepare_process();
   std::string file, format = "text", udp;
   mocap::ServerOptions o;
   o.port = 7001;
   CLI::App cli{"mocap-stream-sim: serve a .bvh clip as a Perception Neuron (Axis Neuron) stream"};
+  cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   cli.add_option("file", file, "the clip (.bvh); 180/354 values a frame for a Neuron stream")
       ->required();
   cli.add_option("--port", o.port, "TCP port to listen on (0: pick a free one and print it)");

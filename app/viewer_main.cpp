@@ -2,13 +2,16 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/process_setup.h"
 #include "app/viewer_options.h"
 
 using mocap::app::ViewerOptions;
 
 int main(int argc, char** argv) {
+  mocap::app::prepare_process();
   ViewerOptions o;
   CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
+  cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   cli.add_option("file", o.file, "a .bvh file to open");
   cli.add_flag("--info", o.info, "print a summary of FILE and exit");
   cli.add_option("--export-positions", o.export_positions,

@@ -15,8 +15,12 @@ target_compile_definitions(mocap_test_support INTERFACE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 if(MOCAP_BUILD_TESTS)
-  find_package(doctest REQUIRED)  # here, so its module path reaches include(doctest)
-  include(doctest)
+  if(MOCAP_DOCTEST_MODULE)  # a cross build: doctest::doctest is made in third_party/
+    include(${MOCAP_DOCTEST_MODULE})
+  else()
+    find_package(doctest REQUIRED)  # here, so its module path reaches include(doctest)
+    include(doctest)
+  endif()
   # One doctest program per folder; every .cpp in it is a test file.
   function(mocap_test_suite name folder label)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -41,7 +45,9 @@ if(MOCAP_BUILD_TESTS)
 
   mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
-  mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
+  if(NOT WIN32)  # the soak reads /proc (VmRSS); the Wine stage runs unit and net
+    mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
+  endif()
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
@@ -54,22 +60,29 @@ if(MOCAP_BUILD_TESTS)
   set(good ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
   set(bad ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_bvh/root-name-missing.bvh)
   set(viewer $<TARGET_FILE:mocap-viewer>)
+  set(run "")  # a cross-built mocap-viewer.exe runs through the emulator (Wine)
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(run "\"${CMAKE_CROSSCOMPILING_EMULATOR}\" ")
+  endif()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/output)
-  add_test(NAME "cli: --info" COMMAND sh -c "\"$0\" --info \"$1\"; echo exit=$?" ${viewer} ${good})
+  add_test(NAME "cli: --info" COMMAND sh -c "${run}\"$0\" --info \"$1\"; echo exit=$?" ${viewer} ${good})
   set_tests_properties("cli: --info" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "joints: 59\nend sites: 13\nframes: 2\nframe time: 0.008\nframe rate: 125\nduration: 0.016\nvalues per frame: 180\nrotation orders: YXZ\nskeleton: Neuron \\(Axis Neuron\\), no displacement, no reference\ndetected layout: 180 values: no displacement, no reference\nexit=0")
-  add_test(NAME "cli: --info on a bad file" COMMAND sh -c "\"$0\" --info \"$1\" 2>&1; echo exit=$?" ${viewer} ${bad})
+  add_test(NAME "cli: --info on a bad file" COMMAND sh -c "${run}\"$0\" --info \"$1\" 2>&1; echo exit=$?" ${viewer} ${bad})
   set_tests_properties("cli: --info on a bad file" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "root-name-missing.bvh:2:5: expected a joint name after ROOT\nexit=1")
-  add_test(NAME "cli: --export-positions" COMMAND sh -c "\"$0\" --export-positions \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-40 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-positions.csv)
+  add_test(NAME "cli: --export-positions" COMMAND sh -c "${run}\"$0\" --export-positions \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-40 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-positions.csv)
   set_tests_properties("cli: --export-positions" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-positions.csv\nframe,time,Hips.x,Hips.y,Hips.z,RightUpL\n3\n")
-  add_test(NAME "cli: --export-angles" COMMAND sh -c "\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
+  add_test(NAME "cli: --export-angles" COMMAND sh -c "${run}\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
   set_tests_properties("cli: --export-angles" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-angles.csv\nframe,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips\n3\n")
 
-  # Benchmarks: one program each, named bench_<file>.
-  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  # Benchmarks: one program each, named bench_<file> (Linux only: they read /proc).
+  set(bench_sources "")
+  if(NOT WIN32)
+    file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  endif()
   foreach(src ${bench_sources})
     get_filename_component(stem ${src} NAME_WE)
     if(stem MATCHES "^render" AND NOT MOCAP_BUILD_VIEWER)

@@ -18,6 +18,10 @@
 #include "stream/net/frame_encoder.h"
 #include "stream/model/neuron_skeleton.h"
 
+#ifdef _WIN32
+#include <timeapi.h>  // Windows wakes timers on its 15.6 ms tick unless asked for 1 ms
+#endif
+
 namespace mocap {
 
 namespace {
@@ -386,6 +390,9 @@ void StreamServer::start() {
   if (impl_->thread.joinable()) return;
   impl_->prepare();
   impl_->open();
+#ifdef _WIN32
+  timeBeginPeriod(1);  // paced frames at 120-1000 Hz, not in bursts of 15.6 ms
+#endif
   impl_->thread = std::thread([impl = impl_.get()] { impl->run(); });
 }
 
@@ -393,6 +400,9 @@ void StreamServer::stop() {
   if (!impl_->thread.joinable()) return;
   impl_->io.stop();
   impl_->thread.join();
+#ifdef _WIN32
+  timeEndPeriod(1);
+#endif
   asio::error_code ignored;
   for (auto& c : impl_->clients) c->socket.close(ignored);
   impl_->clients.clear();

@@ -1,7 +1,6 @@
 // The two programs end to end: mocap-stream-sim serves a file, mocap-viewer --headless
 // --record records it; the recording is read back and compared with the file.
 #include <doctest/doctest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstring>
@@ -10,6 +9,7 @@
 
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
+#include "child_process.h"
 #include "stream/net/stream_server.h"
 #include "test_support.h"
 
@@ -22,22 +22,14 @@ fs::path app_dir() {
   return mocap::test::output_dir().parent_path().parent_path() / "app";
 }
 
-bool have_programs() {
-  if (fs::exists(app_dir() / "mocap-stream-sim") && fs::exists(app_dir() / "mocap-viewer"))
-    return true;
-  MESSAGE("SKIPPED: mocap-stream-sim / mocap-viewer not built in " << app_dir().string());
-  return false;
+std::string program(const char* name) {
+  return mocap::test::program_path(app_dir(), name).string();
 }
 
-std::string run(const std::string& command, int& exit_code) {
-  std::string out;
-  FILE* p = ::popen(command.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = ::pclose(p);
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+bool have_programs() {
+  if (fs::exists(program("mocap-stream-sim")) && fs::exists(program("mocap-viewer"))) return true;
+  MESSAGE("SKIPPED: mocap-stream-sim / mocap-viewer not built in " << app_dir().string());
+  return false;
 }
 
 }  // namespace
@@ -53,9 +45,9 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
   for (const char* format : {"binary", "text", "binary-old"}) {
     CAPTURE(format);
     fs::remove(out_path);
-    const std::string sim = (app_dir() / "mocap-stream-sim").string() + " " + clip_path.string() +
+    const std::string sim = program("mocap-stream-sim") + " " + clip_path.string() +
                             " --port 0 --rate 1000 --wait --format " + format;
-    FILE* sim_out = ::popen(sim.c_str(), "r");
+    FILE* sim_out = mocap::test::open_command(sim);
     REQUIRE(sim_out != nullptr);
     unsigned port = 0;
     char line[512];
@@ -64,7 +56,7 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
     REQUIRE(port != 0);
 
     int code = -1;
-    const std::string out = run((app_dir() / "mocap-viewer").string() +
+    const std::string out = mocap::test::run_command(program("mocap-viewer") +
                                     " --headless --connect 127.0.0.1:" + std::to_string(port) +
                                     " --record " + out_path.string() + " --duration 1.5 2>&1",
                                 code);
@@ -74,7 +66,7 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
     CHECK(out.find("bad frames: 0") != std::string::npos);
     std::string sim_log;
     while (std::fgets(line, sizeof line, sim_out)) sim_log += line;
-    CHECK(::pclose(sim_out) == 0);  // the sim exits by itself once every frame is sent
+    CHECK(mocap::test::close_command(sim_out) == 0);  // the sim exits by itself once every frame is sent
     CAPTURE(sim_log);
     CHECK(sim_log.find("connected (1 connected)") != std::string::npos);
     CHECK(sim_log.find("sent 400 frames") != std::string::npos);
@@ -90,7 +82,7 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
 TEST_CASE("mocap-viewer --headless with nobody sending keeps trying and exits 0") {
   if (!have_programs()) return;
   int code = -1;
-  const std::string out = run((app_dir() / "mocap-viewer").string() +
+  const std::string out = mocap::test::run_command(program("mocap-viewer") +
                                   " --headless --connect 127.0.0.1:1 --duration 0.6 2>&1",
                               code);
   CAPTURE(out);

@@ -5,7 +5,6 @@
 // evaluate_pose) and its period is measured; the status must say what happened.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -14,6 +13,7 @@
 #include <fstream>
 #include <mutex>
 
+#include "child_process.h"
 #include "net_test_support.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/pose.h"
@@ -460,7 +460,8 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
 
 TEST_CASE("flood: the real mocap-viewer --headless --record against a flooding sender exits 0") {
   const std::filesystem::path app = output_dir().parent_path().parent_path() / "app";
-  if (!std::filesystem::exists(app / "mocap-viewer")) {
+  const std::filesystem::path viewer = program_path(app, "mocap-viewer");
+  if (!std::filesystem::exists(viewer)) {
     MESSAGE("SKIPPED: mocap-viewer not built in " << app.string());
     return;
   }
@@ -475,19 +476,15 @@ TEST_CASE("flood: the real mocap-viewer --headless --record against a flooding s
   server.start();
   const auto rec = out_path("faults_flood_viewer.bvh");
   std::filesystem::remove(rec);
-  const std::string command = "'" + (app / "mocap-viewer").string() +
-                              "' --headless --connect 127.0.0.1:" + std::to_string(server.port()) +
-                              " --record '" + rec.string() + "' --duration 2 2>&1";
-  std::string out;
-  FILE* p = ::popen(command.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  const int status = ::pclose(p);
+  // Quoted for sh and cmd.exe alike.
+  const std::string command = "\"" + viewer.string() + "\" --headless --connect 127.0.0.1:" +
+                              std::to_string(server.port()) + " --record \"" + rec.string() +
+                              "\" --duration 2 2>&1";
+  int code = -1;
+  const std::string out = run_command(command, code);
   server.stop();
   CAPTURE(out);
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(code == 0);
   CHECK(out.find("bad frames: 0") != std::string::npos);
   unsigned long long recorded = 0;
   const auto at = out.find("recorded ");

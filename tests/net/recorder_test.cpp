@@ -1,8 +1,10 @@
 // The Recorder: lossless (read back bit-identical by the BVH reader), valid after stop,
 // recoverable after the process is killed; and recording a live stream through the client.
 #include <doctest/doctest.h>
+#ifndef _WIN32
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 #include <csignal>
 #include <cstring>
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "child_process.h"
 #include "net_test_support.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
@@ -83,6 +86,9 @@ TEST_CASE("recorder: the Frames count is patched at every flush, so the file is 
 }
 
 TEST_CASE("recorder: a killed process leaves every frame up to the last flush recoverable") {
+#ifdef _WIN32
+  MOCAP_POSIX_ONLY("fork and SIGKILL");
+#else
   const Clip clip = awkward_clip(354, 1200);
   const auto path = out_path("recorder_killed.bvh");
   int pipe_fd[2];
@@ -121,6 +127,7 @@ TEST_CASE("recorder: a killed process leaves every frame up to the last flush re
   CHECK(same_bits(back.values, std::span(clip.values).first(back.frame_count * 354)));
   // The count patched at the last flush is right, so even a strict reader accepts it.
   CHECK(read_bvh_file(path).frame_count == flushed);
+#endif
 }
 
 TEST_CASE("recording a live stream through the client: every frame, the stream's header") {

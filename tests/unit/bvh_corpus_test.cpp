@@ -1,13 +1,24 @@
 // The bad-file corpus (tests/corpus/bad_bvh/, written by tests/corpus/make_bad_bvh.py) and
 // a few huge inputs made at run time: each must fail with a file:line:col BvhError, within
 // a bounded time and a bounded growth of peak memory. Each read runs in a forked child, so
-// a crash or a hang is reported as such and VmHWM measures that one read alone.
+// a crash or a hang is reported as such and VmHWM measures that one read alone. Windows has
+// no fork: there each read runs on a thread of the test with the same time limit, and the
+// growth of the process's peak working set stands for VmHWM (a crash ends the whole run).
 #include <doctest/doctest.h>
+#ifdef _WIN32
+#include <windows.h>
+#include <psapi.h>
+
+#include <future>
+#include <memory>
+#include <thread>
+#else
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#endif
 
 #include <algorithm>
 #include <cctype>
@@ -38,6 +49,7 @@ constexpr long kMemoryScale = 1;
 constexpr long kMemoryAllowanceKb = 0;
 #endif
 
+#ifndef _WIN32
 long status_kb(const char* key) {
   std::ifstream in("/proc/self/status");
   std::string line;
@@ -55,6 +67,8 @@ double process_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
+#endif
+
 struct Outcome {
   enum Kind { BvhErrorThrown, NoError, OtherException, Crashed, Hung } kind = Crashed;
   std::string what;
@@ -69,6 +83,53 @@ struct ChildReport {
   char what[2048];
 };
 
+#ifdef _WIN32
+double process_cpu_seconds() {
+  FILETIME created, exited, kernel, user;
+  ::GetProcessTimes(::GetCurrentProcess(), &created, &exited, &kernel, &user);
+  const auto ticks = [](const FILETIME& t) {
+    return static_cast<double>((std::uint64_t{t.dwHighDateTime} << 32) | t.dwLowDateTime);
+  };
+  return (ticks(kernel) + ticks(user)) * 1e-7;  // 100 ns ticks
+}
+
+long peak_working_set_kb() {
+  PROCESS_MEMORY_COUNTERS c{};
+  c.cb = sizeof c;
+  ::GetProcessMemoryInfo(::GetCurrentProcess(), &c, sizeof c);
+  return static_cast<long>(c.PeakWorkingSetSize / 1024);
+}
+
+// Reads `path` on a thread of its own; gives up on it (Hung) after `timeout_s`.
+Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
+  auto result = std::make_shared<std::promise<Outcome>>();
+  std::future<Outcome> done = result->get_future();
+  std::thread([path, result] {
+    Outcome r;
+    const long before = peak_working_set_kb();
+    const double t0 = process_cpu_seconds();
+    try {
+      read_bvh_file(path);
+      r.kind = Outcome::NoError;
+    } catch (const BvhError& e) {
+      r.kind = Outcome::BvhErrorThrown;
+      r.what = e.what();
+    } catch (const std::exception& e) {
+      r.kind = Outcome::OtherException;
+      r.what = e.what();
+    }
+    r.seconds = process_cpu_seconds() - t0;
+    r.peak_growth_kb = peak_working_set_kb() - before;
+    result->set_value(std::move(r));
+  }).detach();
+  if (done.wait_for(std::chrono::duration<double>(timeout_s)) != std::future_status::ready) {
+    Outcome hung;
+    hung.kind = Outcome::Hung;
+    return hung;
+  }
+  return done.get();
+}
+#else
 // Reads `path` in a forked child; kills it after `timeout_s`.
 Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
   int fds[2];
@@ -132,6 +193,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
   }
   return out;
 }
+#endif
 
 // "<path>:<line>:<column>: <message>" with line and column from 1 and a message.
 bool names_file_line_column(const std::string& what, const std::string& path) {

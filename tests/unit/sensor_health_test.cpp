@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "stream/bvh/bvh_reader.h"
@@ -28,7 +29,7 @@ struct SyntheticStream {
     for (std::size_t b = 0; b < kNeuronBoneCount; ++b)
       for (int k = 0; k < 3; ++k)
         values[rotation(b) + k] =
-            static_cast<float>(20.0 * std::sin(2.0 * M_PI * 0.5 * t + 0.3 * b + 1.1 * k));
+            static_cast<float>(20.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t + 0.3 * b + 1.1 * k));
   }
 };
 

@@ -151,6 +151,16 @@ TEST_CASE("recent files: most recent first, deduplicated, at most ten") {
   CHECK(s.recent_files.front() == "/f9.bvh");
 }
 
+#ifdef _WIN32
+TEST_CASE("the config directory is APPDATA/mocap-viewer on Windows") {
+  const wchar_t* old = _wgetenv(L"APPDATA");
+  const std::wstring saved = old ? old : L"";
+  REQUIRE(_wputenv_s(L"APPDATA", L"C:\\Users\\someone\\AppData\\Roaming") == 0);
+  CHECK(config_dir() == fs::path(L"C:\\Users\\someone\\AppData\\Roaming\\mocap-viewer"));
+  CHECK(default_settings_path() == config_dir() / "settings.ini");
+  _wputenv_s(L"APPDATA", saved.c_str());
+}
+#else
 TEST_CASE("the config directory follows XDG_CONFIG_HOME, else HOME") {
   const char* old_xdg = std::getenv("XDG_CONFIG_HOME");
   const char* old_home = std::getenv("HOME");
@@ -170,3 +180,4 @@ TEST_CASE("the config directory follows XDG_CONFIG_HOME, else HOME") {
   else
     unsetenv("HOME");
 }
+#endif
