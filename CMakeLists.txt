@@ -23,7 +23,11 @@ set(MOCAP_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined or thread
 
 # Warnings on and kept at zero; third-party headers come in as SYSTEM.
 add_library(mocap_warnings INTERFACE)
-target_compile_options(mocap_warnings INTERFACE -Wall -Wextra)
+if(MSVC)
+  target_compile_options(mocap_warnings INTERFACE /W4)
+else()
+  target_compile_options(mocap_warnings INTERFACE -Wall -Wextra)
+endif()
 
 if(MOCAP_SANITIZE)
   add_compile_options(-fsanitize=${MOCAP_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)

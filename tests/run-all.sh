@@ -5,11 +5,13 @@
 #   tsan     the threaded tests (label net) under ThreadSanitizer
 #   fuzz     each libFuzzer target for MOCAP_FUZZ_SECONDS (default 60) from its committed corpus
 #   soak     the 60-second soak test (emulator at 1000 Hz -> client -> recorder)
+#   wine     the unit and net tests cross-built for Windows (MinGW-w64) and run under wine64,
+#            then the cross-OS loopback tests (Windows sender -> Linux recorder and back)
 # MOCAP_STAGES="release asan" picks stages. Ends with one line: "total: N passed, N failed".
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-stages=${MOCAP_STAGES:-release asan tsan fuzz soak}
+stages=${MOCAP_STAGES:-release wine asan tsan fuzz soak}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
 passed=0
 failed=0
@@ -21,10 +23,14 @@ note() { printf '\n=== %s ===\n' "$*"; }
 record() {  # record NAME EXIT_CODE [PASSED FAILED]
   if [ "$2" -eq 0 ]; then passed=$((passed + ${3:-1})); else failed=$((failed + ${4:-1})); failures+=("$1"); fi
 }
-build() {  # build PRESET
-  cmake --preset "$1" >"build-$1.log" 2>&1 && cmake --build --preset "$1" >>"build-$1.log" 2>&1
+build() {  # build PRESET [TARGET...]: configure and build (only TARGETs when given)
+  local preset=$1; shift
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  cmake --preset "$preset" >"build-$preset.log" 2>&1 &&
+    cmake --build --preset "$preset" "${targets[@]}" >>"build-$preset.log" 2>&1
   local rc=$?
-  [ $rc -ne 0 ] && tail -n 60 "build-$1.log"
+  [ $rc -ne 0 ] && tail -n 60 "build-$preset.log"
   return $rc
 }
 run_ctest() {  # run_ctest PRESET [ctest args...]
@@ -41,6 +47,39 @@ run_ctest() {  # run_ctest PRESET [ctest args...]
   [ "$rc" -ne 0 ] && [ "$bad" -eq 0 ] && bad=1
   passed=$((passed + ok)); failed=$((failed + bad))
   [ "$bad" -ne 0 ] && failures+=("ctest $preset")
+}
+
+stage_wine() {
+  # Windows: MinGW-w64 and wine64 are installed only for this stage. The Wine prefix is
+  # build/mingw/wineprefix (no display, WINEDEBUG=-all); its wineserver is stopped at the end.
+  note "wine: install, build (mingw)"
+  third_party/install-deps.sh wine || { record "install wine" 1; return; }
+  if ! build mingw mocap_unit_tests mocap_net_tests mocap-viewer mocap-stream-sim; then
+    record "build mingw" 1; return
+  fi
+  local wineserver=/usr/lib/wine/wineserver
+  export WINEPREFIX=$root/build/mingw/wineprefix WINEDEBUG=-all
+  note "wine: ctest (unit, net under wine64)"
+  run_ctest mingw -j2
+  note "wine: cross-OS loopback (Windows sender -> Linux recorder, Linux sender -> Windows recorder)"
+  if build release mocap-viewer mocap-stream-sim; then
+    local line
+    while IFS= read -r line; do
+      echo "$line"
+      case $line in
+        PASS\ *) passed=$((passed + 1)) ;;
+        FAIL\ *) failed=$((failed + 1)); failures+=("wine: ${line#FAIL }") ;;
+      esac
+    done < <(tests/wine/cross_os_test.sh build/release build/mingw 2>&1)
+  else record "build release (for the cross-OS tests)" 1; fi
+  # A wineserver left running would keep CI waiting: stop it and check that it is gone.
+  "$wineserver" -k 2>/dev/null
+  timeout 20 "$wineserver" -w 2>/dev/null
+  local left
+  left=$(pgrep -x wineserver64; pgrep -x wineserver)
+  if [ -n "$left" ]; then echo "wine: wineserver still running: $left"; record "wine: wineserver stopped" 1
+  else echo "wine: wineserver stopped"; fi
+  unset WINEPREFIX WINEDEBUG
 }
 
 mkdir -p build
@@ -75,6 +114,7 @@ for stage in $stages; do
         note "soak: 60 s"
         run_ctest release -L soak
       fi ;;
+    wine) stage_wine ;;
     *) echo "unknown stage $stage"; record "stage $stage" 1 ;;
   esac
 done

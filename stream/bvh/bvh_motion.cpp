@@ -2,7 +2,9 @@
 // short and long lines, a cut last line when recovering) and its progress calls.
 #include "stream/bvh/bvh_motion.h"
 
-#include <sys/mman.h>
+#if __has_include(<sys/mman.h>)
+#include <sys/mman.h>  // the huge-page hint below; Windows has none
+#endif
 
 #include <algorithm>
 #include <charconv>

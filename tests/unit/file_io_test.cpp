@@ -1,10 +1,12 @@
 // The platform file layer on real files: whole-file reads (bounds, non-regular files, a
 // file that shrinks while it is read) and take files (exclusive create, patch, sync, close).
 #include <doctest/doctest.h>
+#ifndef _WIN32
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 #include <atomic>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/model/neuron_skeleton.h"
+#include "child_process.h"
 #include "stream/platform/file_io.h"
 #include "test_support.h"
 
@@ -54,7 +57,46 @@ TEST_CASE("read_whole_file: a regular file whole, the size bound, a missing file
   CHECK(error.find("cannot open: No such file") == 0);
 }
 
+#ifdef _WIN32
+TEST_CASE("read_whole_file refuses the NUL device and a directory before reading (Windows)") {
+  platform::FileBytes bytes;
+  std::string error;
+  CHECK_FALSE(platform::read_whole_file("NUL", platform::kDefaultMaxFileBytes, bytes, error));
+  CHECK(error == "is not a regular file (a character device)");
+  CHECK(bytes.size == 0);
+  CHECK_FALSE(platform::read_whole_file(test::output_dir(), 1 << 20, bytes, error));
+  CHECK(error == "is a directory");
+  try {
+    read_bvh_file("NUL");
+    FAIL("no error for NUL");
+  } catch (const BvhError& e) {
+    CHECK(std::string(e.what()) == "NUL: is not a regular file (a character device)");
+  }
+}
+
+TEST_CASE("TakeFile and read_whole_file take UTF-8 names (Windows: the wide API)") {
+  const fs::path p = test::output_dir() / fs::path(u8"take-\u00e9t\u00e9-\u65e5\u672c.bvh");
+  fs::remove(p);
+  platform::TakeFile take;
+  REQUIRE(take.create(p, platform::CreateMode::Exclusive));
+  CHECK(take.write("abc", 3));
+  CHECK(take.close());
+  platform::FileBytes bytes;
+  std::string error;
+  REQUIRE(platform::read_whole_file(p, 16, bytes, error));
+  CHECK(bytes.view() == "abc");
+  CHECK(fs::exists(p));
+  CHECK_FALSE(take.create(p, platform::CreateMode::Exclusive));
+  CHECK(take.error().find(reinterpret_cast<const char*>(u8"\u65e5\u672c.bvh: File exists")) !=
+        std::string::npos);
+  fs::remove(p);
+}
+#endif
+
 TEST_CASE("read_whole_file refuses /dev/zero, a pipe and a directory before reading") {
+#ifdef _WIN32
+  MOCAP_POSIX_ONLY("/dev/zero and mkfifo; the NUL device and a directory are tested above");
+#else
   platform::FileBytes bytes;
   std::string error;
   CHECK_FALSE(platform::read_whole_file("/dev/zero", platform::kDefaultMaxFileBytes, bytes, error));
@@ -73,9 +115,13 @@ TEST_CASE("read_whole_file refuses /dev/zero, a pipe and a directory before read
   } catch (const BvhError& e) {
     CHECK(std::string(e.what()) == "/dev/zero: is not a regular file (a character device)");
   }
+#endif
 }
 
 TEST_CASE("a BVH file truncated and rewritten while it is read: errors or clips, never a signal") {
+#ifdef _WIN32
+  MOCAP_POSIX_ONLY("fork, truncate and signals: the read maps nothing on either system");
+#else
   const Skeleton s = neuron_skeleton({NeuronVariant::AxisNeuron, false, false, EulerOrder::YXZ});
   std::string text = bvh_header_text(s) + "Frames: 2000\nFrame Time: 0.008333\n";
   std::vector<float> values(s.values_per_frame, 1.25f);
@@ -113,6 +159,7 @@ TEST_CASE("a BVH file truncated and rewritten while it is read: errors or clips,
   CHECK_FALSE(WIFSIGNALED(status));
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
+#endif
 }
 
 TEST_CASE("TakeFile: exclusive create refuses an existing path and leaves it untouched") {
