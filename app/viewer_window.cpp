@@ -18,9 +18,11 @@ int run_viewer(const ViewerOptions&) {
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "app/session.h"
 #include "app/session_settings.h"
@@ -120,6 +122,10 @@ int write_screenshot(Session& session, viewer::Viewer& view, const ViewerOptions
 // The window's frame loop: the session's sources, the viewer's frame, the viewer's
 // requests. --duration S closes the window by itself (smoke tests of the window path).
 void run_window(Session& session, viewer::Viewer& view, double duration) {
+  // MOCAP_TEST_FRAME_MS: every frame takes at least this long, so tests can drive the real
+  // window at a low frame rate (input that must not be lost between two frames).
+  const char* slow = std::getenv("MOCAP_TEST_FRAME_MS");
+  const auto min_frame = std::chrono::milliseconds(slow ? std::atoi(slow) : 0);
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   const auto start = Clock::now();
@@ -135,6 +141,7 @@ void run_window(Session& session, viewer::Viewer& view, double duration) {
         view.frame(session.scene(), session.connection(), static_cast<float>(dt));
     if (req.quit) break;
     session.apply(req, view.settings());
+    if (min_frame.count() > 0) std::this_thread::sleep_until(now + min_frame);
   }
 }
 

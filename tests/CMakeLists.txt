@@ -48,6 +48,12 @@ if(MOCAP_BUILD_TESTS)
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)
     endif()
+    # Key taps shorter than a frame, at 10 fps, in the real window under Xvfb (xdotool).
+    add_test(NAME "golden: window: every short key tap counts at 10 fps"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/window_keys_test.sh
+                     $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
+    set_tests_properties("golden: window: every short key tap counts at 10 fps" PROPERTIES
+      LABELS golden TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS: every tap counted")
   endif()
 
   # Command-line contract of the one-shot file commands (exit codes and output format).

@@ -1,6 +1,8 @@
 // The two RenderBackends: OSMesa (offscreen, --headless) and GLFW (window).
 #include "viewer/render_backend.h"
 
+#include "viewer/input_queue.h"
+
 // glad must come before any other GL header (osmesa.h pulls in GL/gl.h).
 #include <glad/gl.h>
 // clang-format off
@@ -77,6 +79,23 @@ class WindowBackend final : public RenderBackend {
       for (int i = 0; i < count; ++i) g_window_backend->dropped_.emplace_back(paths[i]);
     });
   }
+  // Input goes through the queue (viewer/input_queue.h), not ImGui's own callbacks.
+  void install_input_callbacks() {
+    glfwSetKeyCallback(window_, [](GLFWwindow*, int key, int, int action, int) {
+      if (g_window_backend) g_window_backend->input_.push_key(key, action);
+    });
+    glfwSetCharCallback(window_, [](GLFWwindow*, unsigned int c) {
+      if (g_window_backend) g_window_backend->input_.push_char(c);
+    });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow*, int button, int action, int) {
+      if (g_window_backend) g_window_backend->input_.push_button(button, action);
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow*, double dx, double dy) {
+      if (g_window_backend) g_window_backend->input_.push_scroll(dx, dy);
+    });
+    glfwSetWindowFocusCallback(window_, ImGui_ImplGlfw_WindowFocusCallback);
+    glfwSetCursorEnterCallback(window_, ImGui_ImplGlfw_CursorEnterCallback);
+  }
   ~WindowBackend() override {
     g_window_backend = nullptr;
     glfwDestroyWindow(window_);
@@ -92,8 +111,14 @@ class WindowBackend final : public RenderBackend {
     glfwGetWindowSize(window_, &w, &h);
     return {w, h};
   }
-  void imgui_init() override { ImGui_ImplGlfw_InitForOpenGL(window_, true); }
-  void imgui_new_frame(float) override { ImGui_ImplGlfw_NewFrame(); }
+  void imgui_init() override {
+    ImGui_ImplGlfw_InitForOpenGL(window_, false);
+    install_input_callbacks();
+  }
+  void imgui_new_frame(float) override {
+    ImGui_ImplGlfw_NewFrame();
+    input_.replay(ImGui::GetIO());
+  }
   void imgui_shutdown() override { ImGui_ImplGlfw_Shutdown(); }
   void poll_events() override { glfwPollEvents(); }
   bool should_close() const override { return glfwWindowShouldClose(window_) != 0; }
@@ -111,6 +136,7 @@ class WindowBackend final : public RenderBackend {
  private:
   GLFWwindow* window_;
   std::vector<std::string> dropped_;
+  InputQueue input_;
 };
 
 }  // namespace

@@ -56,9 +56,7 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     MESSAGE("SKIPPED: " << file.string() << " is not there");
     return;
   }
-  const struct {
-    int w, h;
-  } sizes[] = {{800, 600}, {1280, 720}, {1920, 1080}};
+  const struct { int w, h; } sizes[] = {{800, 600}, {1280, 720}, {1920, 1080}};
   for (const auto& size : sizes) {
     const std::string name =
         "layout_all_panels_" + std::to_string(size.w) + "x" + std::to_string(size.h);
@@ -109,7 +107,6 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     CHECK(r.x > 0);
     CHECK(r.x + r.z < static_cast<float>(size.w));
     CHECK(r.y + r.w < static_cast<float>(size.h));
-    if (size.w == 1280)
-      CHECK(r.z * r.w >= static_cast<float>(size.w * size.h) / 3.0f);
+    if (size.w == 1280) CHECK(r.z * r.w >= static_cast<float>(size.w * size.h) / 3.0f);
   }
 }
