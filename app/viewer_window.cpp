@@ -9,10 +9,11 @@
 #include <cstdio>
 namespace mocap::app {
 int run_viewer(const ViewerOptions&) {
-  std::fputs("mocap-viewer: this build has no window (MOCAP_BUILD_VIEWER=OFF); it does --info, "
-             "--export-positions, --export-angles and --connect HOST:PORT --record OUT.bvh "
-             "--headless [--duration S]\n",
-             stderr);
+  std::fputs(
+      "mocap-viewer: this build has no window (MOCAP_BUILD_VIEWER=OFF); it does --info, "
+      "--export-positions, --export-angles and --connect HOST:PORT --record OUT.bvh "
+      "--headless [--duration S]\n",
+      stderr);
   return 2;
 }
 }  // namespace mocap::app

@@ -20,7 +20,8 @@ inline constexpr bool kPosix = true;
 
 // `dir/name` with the system's program suffix, in the system's separators (cmd.exe reads
 // a leading '/' as an option, so Windows gets backslashes).
-inline std::filesystem::path program_path(const std::filesystem::path& dir, const std::string& name) {
+inline std::filesystem::path program_path(const std::filesystem::path& dir,
+                                          const std::string& name) {
 #ifdef _WIN32
   return (dir / (name + ".exe")).make_preferred();
 #else

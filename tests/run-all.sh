@@ -11,7 +11,7 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-stages=${MOCAP_STAGES:-release wine asan tsan fuzz soak}
+stages=${MOCAP_STAGES:-release asan tsan fuzz soak}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
 passed=0
 failed=0

@@ -72,10 +72,9 @@ bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes,
   out = FileBytes{};
   // Shared for writing and deleting too: a take still being recorded can be read.
   // BACKUP_SEMANTICS opens a directory, so that it is named as one below.
-  ScopedHandle file{::CreateFileW(path.c_str(), GENERIC_READ,
-                            FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, nullptr,
-                            OPEN_EXISTING, FILE_FLAG_BACKUP_SEMANTICS | FILE_FLAG_SEQUENTIAL_SCAN,
-                            nullptr)};
+  ScopedHandle file{::CreateFileW(
+      path.c_str(), GENERIC_READ, FILE_SHARE_READ | FILE_SHARE_WRITE | FILE_SHARE_DELETE, nullptr,
+      OPEN_EXISTING, FILE_FLAG_BACKUP_SEMANTICS | FILE_FLAG_SEQUENTIAL_SCAN, nullptr)};
   if (file.h == INVALID_HANDLE_VALUE) {
     error = "cannot open: " + system_words(::GetLastError());
     return false;

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <string>
 
+#include "child_process.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
-#include "child_process.h"
 #include "stream/net/stream_server.h"
 #include "test_support.h"
 
@@ -56,17 +56,18 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
     REQUIRE(port != 0);
 
     int code = -1;
-    const std::string out = mocap::test::run_command(program("mocap-viewer") +
-                                    " --headless --connect 127.0.0.1:" + std::to_string(port) +
-                                    " --record " + out_path.string() + " --duration 1.5 2>&1",
-                                code);
+    const std::string out = mocap::test::run_command(
+        program("mocap-viewer") + " --headless --connect 127.0.0.1:" + std::to_string(port) +
+            " --record " + out_path.string() + " --duration 1.5 2>&1",
+        code);
     CAPTURE(out);
     CHECK(code == 0);
     CHECK(out.find("recorded 400 frames") != std::string::npos);
     CHECK(out.find("bad frames: 0") != std::string::npos);
     std::string sim_log;
     while (std::fgets(line, sizeof line, sim_out)) sim_log += line;
-    CHECK(mocap::test::close_command(sim_out) == 0);  // the sim exits by itself once every frame is sent
+    // The sim exits by itself once every frame is sent.
+    CHECK(mocap::test::close_command(sim_out) == 0);
     CAPTURE(sim_log);
     CHECK(sim_log.find("connected (1 connected)") != std::string::npos);
     CHECK(sim_log.find("sent 400 frames") != std::string::npos);
@@ -82,9 +83,8 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
 TEST_CASE("mocap-viewer --headless with nobody sending keeps trying and exits 0") {
   if (!have_programs()) return;
   int code = -1;
-  const std::string out = mocap::test::run_command(program("mocap-viewer") +
-                                  " --headless --connect 127.0.0.1:1 --duration 0.6 2>&1",
-                              code);
+  const std::string out = mocap::test::run_command(
+      program("mocap-viewer") + " --headless --connect 127.0.0.1:1 --duration 0.6 2>&1", code);
   CAPTURE(out);
   CHECK(code == 0);
   CHECK(out.find("retrying") != std::string::npos);

@@ -477,9 +477,9 @@ TEST_CASE("flood: the real mocap-viewer --headless --record against a flooding s
   const auto rec = out_path("faults_flood_viewer.bvh");
   std::filesystem::remove(rec);
   // Quoted for sh and cmd.exe alike.
-  const std::string command = "\"" + viewer.string() + "\" --headless --connect 127.0.0.1:" +
-                              std::to_string(server.port()) + " --record \"" + rec.string() +
-                              "\" --duration 2 2>&1";
+  const std::string command = "\"" + viewer.string() +
+                              "\" --headless --connect 127.0.0.1:" + std::to_string(server.port()) +
+                              " --record \"" + rec.string() + "\" --duration 2 2>&1";
   int code = -1;
   const std::string out = run_command(command, code);
   server.stop();

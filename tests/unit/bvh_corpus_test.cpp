@@ -6,8 +6,8 @@
 // growth of the process's peak working set stands for VmHWM (a crash ends the whole run).
 #include <doctest/doctest.h>
 #ifdef _WIN32
-#include <windows.h>
 #include <psapi.h>
+#include <windows.h>
 
 #include <future>
 #include <memory>

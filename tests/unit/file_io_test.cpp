@@ -14,10 +14,10 @@
 #include <string>
 #include <thread>
 
+#include "child_process.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/model/neuron_skeleton.h"
-#include "child_process.h"
 #include "stream/platform/file_io.h"
 #include "test_support.h"
 

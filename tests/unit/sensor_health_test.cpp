@@ -8,8 +8,8 @@
 #include <numbers>
 #include <vector>
 
-#include "stream/bvh/bvh_reader.h"
 #include "stream/analysis/sensor_health.h"
+#include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
 
 using namespace mocap;
@@ -28,8 +28,8 @@ struct SyntheticStream {
   void at(double t) {
     for (std::size_t b = 0; b < kNeuronBoneCount; ++b)
       for (int k = 0; k < 3; ++k)
-        values[rotation(b) + k] =
-            static_cast<float>(20.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t + 0.3 * b + 1.1 * k));
+        values[rotation(b) + k] = static_cast<float>(
+            20.0 * std::sin(2.0 * std::numbers::pi * 0.5 * t + 0.3 * b + 1.1 * k));
   }
 };
 
