@@ -126,7 +126,7 @@ bool apply_start_options(PlaybackSource& p, const ViewerOptions& o, bool default
   PlaybackClock& c = p.clock();
   c.set_speed(o.speed);
   c.set_loop(o.loop);
-  p.interpolation = parse_interpolation_mode(o.interp).value_or(InterpolationMode::Linear);
+  p.interpolation = o.interp;
   p.root_in_place = o.root_in_place;
   const std::size_t n = p.clip().frame_count;
   const std::size_t last = n ? n - 1 : 0;

@@ -50,9 +50,8 @@ int run_headless_record(const ViewerOptions& o) {
 
   RecordRequest request;
   request.path = o.record;
-  request.order = parse_euler_order(o.order).value_or(EulerOrder::YXZ);
-  request.variant =
-      o.variant == "axis-studio" ? NeuronVariant::AxisStudio : NeuronVariant::AxisNeuron;
+  request.order = o.view.order;
+  request.variant = o.view.variant;
   if (!o.file.empty()) {  // a loaded header: the layout of a generic stream
     try {
       Clip clip = read_bvh_file(o.file);

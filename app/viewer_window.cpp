@@ -1,5 +1,5 @@
 // mocap-viewer's run_viewer: the interactive window, or --headless --screenshot through
-// OSMesa. Maps settings.ini and the command line onto ViewerSettings, loads FILE (or the
+// OSMesa. Reads settings.ini under the command line (the options table), loads FILE (or the
 // Neuron T-pose), runs the frame loop (playback, background opens) and acts on the viewer's
 // requests; saves the settings when the window closes.
 #include "app/viewer_options.h"
@@ -23,56 +23,44 @@ int run_viewer(const ViewerOptions&) {
 
 #include "app/live_source.h"
 #include "app/playback_source.h"
-#include "app/session_settings.h"
+#include "app/settings.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
-#include "app/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
 
 namespace mocap::app {
 namespace {
 
-using viewer::CameraPreset;
-using viewer::OverlayMode;
-
-bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, std::string& error) {
-  if (auto order = parse_euler_order(o.order)) {
-    s.order = *order;
-  } else {
-    error = "--order " + o.order + ": expected one of XYZ XZY YXZ YZX ZXY ZYX";
-    return false;
-  }
-  s.variant = o.variant == "axis-studio" ? NeuronVariant::AxisStudio : NeuronVariant::AxisNeuron;
-  s.units = o.units == "m" ? viewer::Units::Metres : viewer::Units::Centimetres;
-  s.overlay = o.overlay == "sensor" ? OverlayMode::Sensor
-              : o.overlay == "id"   ? OverlayMode::Id
-              : o.overlay == "name" ? OverlayMode::Name
-                                    : OverlayMode::None;
-  s.overlay_body = o.overlay_parts != "hands";
-  s.overlay_hands = o.overlay_parts != "body";
-  s.camera = o.camera == "side"         ? CameraPreset::Side
-             : o.camera == "top"        ? CameraPreset::Top
-             : o.camera == "left-hand"  ? CameraPreset::LeftHand
-             : o.camera == "right-hand" ? CameraPreset::RightHand
-                                        : CameraPreset::Front;
-  s.follow_hips = o.camera == "follow";
-  // Default panels: none in a screenshot (a clean image); in a window, see below.
-  const bool screenshot = !o.screenshot.empty();
+// The panels a run starts with: --panels (or settings.ini), else none in a screenshot (a
+// clean image); in a window see below.
+bool start_panels(const ViewerOptions& o, viewer::PanelSet& panels, std::string& error) {
   // In a window narrower than 1600 px the bone table would leave the 3D view too little
   // room beside the left column: it starts closed there (B, or View > Bones, opens it).
   const std::string window_panels =
       std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
-  const std::string panels = !o.panels.empty() ? o.panels
-                             : screenshot      ? std::string("none")
-                                               : window_panels;
-  if (!viewer::parse_panels(panels, s.panels, error)) {
+  const std::string list = !o.panels.empty()       ? o.panels
+                           : !o.screenshot.empty() ? std::string("none")
+                                                   : window_panels;
+  if (!viewer::parse_panels(list, panels, error)) {
     error = "--panels: " + error;
     return false;
   }
-  s.deterministic = screenshot;
-  s.avatars_side_by_side = o.avatars != "in-place";
   return true;
+}
+
+// What the session ends with, into the persisted rows of the options (saved on exit).
+void record_session(ViewerOptions& o, const viewer::ViewerSettings& view,
+                    const PlaybackSource& playback, const viewer::ConnectionView& connection) {
+  o.view = view;
+  o.panels = viewer::panels_to_list(view.panels);
+  o.speed = playback.clock().speed();
+  o.loop = playback.clock().loop();
+  o.interp = playback.interpolation;
+  if (o.view.recent_files.size() > kMaxRecentFiles) o.view.recent_files.resize(kMaxRecentFiles);
+  if (!connection.host.empty()) o.host = connection.host;
+  if (connection.port >= 1 && connection.port <= 65535) o.port = connection.port;
+  o.protocol = connection.udp ? Transport::Udp : Transport::Tcp;
 }
 
 // A bone by name (exact, then case-insensitive) or by stream index (Neuron row) / joint index.
@@ -127,17 +115,16 @@ int run_viewer(const ViewerOptions& command_line) {
   // settings.ini gives the defaults of a window session; the command line wins where given.
   ViewerOptions o = command_line;
   const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
-  Settings user;
-  if (settings_path) {
-    user = load_session_settings(*settings_path);
-    apply_settings_to_options(user, o);
-  }
-  viewer::ViewerSettings settings;
+  if (settings_path)
+    for (const std::string& w : load_settings(*settings_path, o).warnings)
+      std::fprintf(stderr, "mocap-viewer: %s\n", w.c_str());
+  viewer::ViewerSettings& settings = o.view;
   std::string error;
-  if (!settings_from_options(o, settings, error)) {
+  if (!start_panels(o, settings.panels, error)) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
   }
+  settings.deterministic = !o.screenshot.empty();
   if (o.headless && o.screenshot.empty()) {
     std::fprintf(stderr,
                  "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png "
@@ -174,14 +161,14 @@ int run_viewer(const ViewerOptions& command_line) {
     }
     playback.update_avatar(scene.avatars[0]);
     playback.describe(scene);
-    if (settings_path) add_recent_file(user, std::filesystem::absolute(o.file).string());
+    if (settings_path)
+      add_recent_file(settings.recent_files, std::filesystem::absolute(o.file).string());
   } else {
     avatar.name = "T-pose";
     avatar.set_skeleton(
         neuron_skeleton(StreamLayout{settings.variant, false, false, settings.order}));
     scene.source = "T-pose (" + std::string(to_string(settings.variant)) + ", no data)";
   }
-  settings.recent_files = user.recent_files;
   if (!o.select.empty()) {
     scene.selected_joint = find_bone(scene.avatars[0], o.select);
     if (scene.selected_joint < 0) {
@@ -236,7 +223,10 @@ int run_viewer(const ViewerOptions& command_line) {
     record.record_path = o.record;
     live->handle(record, view.settings());
   }
-  apply_settings_to_connection(user, connection);
+  // The Connection panel's fields (settings.ini's host, port, protocol).
+  connection.host = o.host;
+  connection.port = o.port;
+  connection.udp = o.protocol == Transport::Udp;
 
   // One frame of file playback: the clock, avatar 0's pose, the timeline and the trail.
   auto step_playback = [&](double dt) {
@@ -302,8 +292,7 @@ int run_viewer(const ViewerOptions& command_line) {
         install_clip(scene, playback, std::move(*loaded), path);
         if (live) live->release_scene();  // the file now drives the scene
         playback.clock().play();
-        add_recent_file(user, std::filesystem::absolute(path).string());
-        view.settings().recent_files = user.recent_files;
+        add_recent_file(view.settings().recent_files, std::filesystem::absolute(path).string());
         scene.file.message = "opened " + path;
         if (scene.trail.joint >= 0) playback.prime_trail(scene);
       } else if (load_error == "cancelled") {
@@ -364,8 +353,8 @@ int run_viewer(const ViewerOptions& command_line) {
     }
   }
   if (settings_path) {
-    const Settings saved = settings_from_session(user, view.settings(), playback, connection);
-    if (std::string save_error; !save_settings(saved, *settings_path, &save_error))
+    record_session(o, view.settings(), playback, connection);
+    if (std::string save_error; !save_settings(o, *settings_path, &save_error))
       std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
   }
   return 0;

@@ -32,7 +32,7 @@ if(MOCAP_BUILD_TESTS)
       endif()
     endforeach()
     add_executable(${name} ${sources} doctest_main.cpp)
-    target_link_libraries(${name} PRIVATE mocap_stream mocap_app_settings mocap_test_support doctest::doctest
+    target_link_libraries(${name} PRIVATE mocap_stream mocap_app_options mocap_test_support doctest::doctest
                                           mocap_warnings ${ARGN})
     doctest_discover_tests(${name} TEST_PREFIX "${label}: " ADD_LABELS 0
       PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:"
@@ -67,6 +67,16 @@ if(MOCAP_BUILD_TESTS)
   add_test(NAME "cli: --export-angles" COMMAND sh -c "\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
   set_tests_properties("cli: --export-angles" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-angles.csv\nframe,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips\n3\n")
+
+  # The whole command line against what it was before the options table: every --help line,
+  # and each case's exit code and first error line (tests/cli/cases.txt).
+  add_test(NAME "cli: every --help line kept" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_help.sh ${viewer})
+  add_test(NAME "cli: exit codes and errors of every option"
+    COMMAND sh -c "sh \"$0\" \"$1\" \"$2\" \"$3\" > \"$3.txt\" && diff -u \"$4\" \"$3.txt\""
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_contract.sh ${viewer} ${good} ${out}/cli-contract
+            ${CMAKE_CURRENT_SOURCE_DIR}/cli/expected.txt)
+  set_tests_properties("cli: every --help line kept" "cli: exit codes and errors of every option"
+    PROPERTIES LABELS unit)
 
   # Benchmarks: one program each, named bench_<file>.
   file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)

@@ -73,6 +73,15 @@ std::string_view to_string(ConnectionView::State s) {
   return "?";
 }
 
+namespace {
+// The panel names of --panels and settings.ini, in PanelSet order: the one mapping.
+constexpr std::pair<std::string_view, bool PanelSet::*> kPanelNames[] = {
+    {"connection", &PanelSet::connection}, {"settings", &PanelSet::settings},
+    {"bones", &PanelSet::bones},           {"status", &PanelSet::status},
+    {"help", &PanelSet::help},             {"timeline", &PanelSet::timeline},
+    {"curves", &PanelSet::curves},         {"menu", &PanelSet::menu}};
+}  // namespace
+
 bool parse_panels(std::string_view list, PanelSet& out, std::string& error) {
   out = PanelSet{};
   std::size_t pos = 0;
@@ -82,31 +91,30 @@ bool parse_panels(std::string_view list, PanelSet& out, std::string& error) {
     pos = comma + 1;
     if (name.empty() || name == "none") continue;
     if (name == "all") {
-      out = PanelSet{true, true, true, true, true, true, true, true};
-    } else if (name == "connection") {
-      out.connection = true;
-    } else if (name == "settings") {
-      out.settings = true;
-    } else if (name == "bones") {
-      out.bones = true;
-    } else if (name == "status") {
-      out.status = true;
-    } else if (name == "help") {
-      out.help = true;
-    } else if (name == "timeline") {
-      out.timeline = true;
-    } else if (name == "curves") {
-      out.curves = true;
-    } else if (name == "menu") {
-      out.menu = true;
-    } else {
+      for (const auto& [panel, member] : kPanelNames) out.*member = true;
+      continue;
+    }
+    const auto* known = std::find_if(std::begin(kPanelNames), std::end(kPanelNames),
+                                     [&](const auto& p) { return p.first == name; });
+    if (known == std::end(kPanelNames)) {
       error = "unknown panel '" + std::string(name) +
               "' (expected connection, settings, bones, status, help, timeline, curves, menu, "
               "all or none)";
       return false;
     }
+    out.*(known->second) = true;
   }
   return true;
+}
+
+std::string panels_to_list(const PanelSet& panels) {
+  std::string list;
+  for (const auto& [name, member] : kPanelNames) {
+    if (!(panels.*member)) continue;
+    if (!list.empty()) list += ',';
+    list += name;
+  }
+  return list.empty() ? "none" : list;
 }
 
 Viewer::Viewer(RenderBackend& backend, ViewerSettings settings)

@@ -23,7 +23,12 @@ struct PanelSet {
 // "connection,settings,bones,status,help,timeline,curves,menu", "all" or "none"; false on an
 // unknown name.
 bool parse_panels(std::string_view list, PanelSet& out, std::string& error);
+// The shown panels as that list ("none" when none).
+std::string panels_to_list(const PanelSet& panels);
 
+// The viewer's input and view state. The options that set it (--order, --overlay, ...) are
+// rows of mocap-viewer's options table (app/viewer_options.h), which binds them to these
+// members: declared here, once, because viewer/ must not include app/.
 struct ViewerSettings {
   EulerOrder order = EulerOrder::YXZ;
   NeuronVariant variant = NeuronVariant::AxisNeuron;

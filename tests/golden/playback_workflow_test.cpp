@@ -1,5 +1,5 @@
 // The file/playback workflow through the app-level code (app/playback_source.h,
-// app/session_settings.h) on real files and a real OSMesa viewer: the clock and
+// app/settings.h) on real files and a real OSMesa viewer: the clock and
 // interpolation as PlaybackSource drives avatar 0, a large file opened in the background
 // while frames keep rendering, CSV export as File > Export does it, the settings round trip
 // through load / apply / save, and the timeline and curves panels as golden images.
@@ -14,7 +14,7 @@
 #include <string>
 
 #include "app/playback_source.h"
-#include "app/session_settings.h"
+#include "app/settings.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
@@ -70,7 +70,7 @@ TEST_CASE("PlaybackSource: start options, clock, requests and interpolation on a
   o.range = "100:200";
   o.speed = 2.0;
   o.frame = 150;
-  o.interp = "nearest";
+  o.interp = InterpolationMode::Nearest;
   std::string error;
   REQUIRE_MESSAGE(app::apply_start_options(p, o, true, error), error);
   CHECK(p.clock().playing());
@@ -331,87 +331,81 @@ TEST_CASE("File > Export > CSV: the current frame and the whole clip") {
   CHECK_FALSE(app::export_csv(l.scene, none, {clip_csv.string(), true, false}, message));
 }
 
-TEST_CASE("settings: load, apply under the command line, session, save, load again") {
+TEST_CASE("settings: load under the command line, session, save, load again") {
   const fs::path dir = output_dir() / "session_settings";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path path = dir / "settings.ini";
   {
-    Settings s;
-    s.rotation_order = EulerOrder::ZXY;
-    s.overlay = "name";
-    s.units = "m";
-    s.panels = {"bones", "timeline"};
-    s.playback_speed = 0.5;
+    app::ViewerOptions s;
+    s.view.order = EulerOrder::ZXY;
+    s.view.overlay = viewer::OverlayMode::Name;
+    s.view.units = viewer::Units::Metres;
+    s.panels = "bones,timeline";
+    s.speed = 0.5;
     s.loop = false;
-    s.interpolation = InterpolationMode::Nearest;
+    s.interp = InterpolationMode::Nearest;
     s.host = "10.0.0.7";
     s.port = 7003;
-    s.recent_files = {"/a.bvh", "/b.bvh"};
+    s.view.recent_files = {"/a.bvh", "/b.bvh"};
     REQUIRE(save_settings(s, path));
   }
   // Which file: the given --config in a window; none for screenshots or --no-config.
   app::ViewerOptions o;
   o.config = path.string();
   o.given = {"config", "units", "speed"};
-  o.units = "cm";
+  o.view.units = viewer::Units::Centimetres;
   o.speed = 2.0;
-  REQUIRE(app::settings_path_for(o) == path);
+  REQUIRE(settings_path_for(o) == path);
   app::ViewerOptions shot = o;
   shot.screenshot = "x.png";
-  CHECK_FALSE(app::settings_path_for(shot));
+  CHECK_FALSE(settings_path_for(shot));
   shot = o;
   shot.headless = true;
-  CHECK_FALSE(app::settings_path_for(shot));
+  CHECK_FALSE(settings_path_for(shot));
   shot = o;
   shot.no_config = true;
-  CHECK_FALSE(app::settings_path_for(shot));
+  CHECK_FALSE(settings_path_for(shot));
 
-  const Settings loaded = app::load_session_settings(path);
-  app::apply_settings_to_options(loaded, o);
-  CHECK(o.order == "ZXY");
-  CHECK(o.overlay == "name");
+  CHECK(load_settings(path, o).warnings.empty());
+  CHECK(o.view.order == EulerOrder::ZXY);
+  CHECK(o.view.overlay == viewer::OverlayMode::Name);
   CHECK(o.panels == "bones,timeline");
   CHECK(o.loop == false);
-  CHECK(o.interp == "nearest");
-  CHECK(o.units == "cm");  // given on the command line: it wins
+  CHECK(o.interp == InterpolationMode::Nearest);
+  CHECK(o.view.units == viewer::Units::Centimetres);  // given on the command line: it wins
   CHECK(o.speed == 2.0);
-  viewer::ConnectionView c;
-  app::apply_settings_to_connection(loaded, c);
-  CHECK(c.host == "10.0.0.7");
-  CHECK(c.port == 7003);
+  CHECK(o.host == "10.0.0.7");
+  CHECK(o.port == 7003);
 
   // The session changes a few things; saving and loading gives them back.
-  viewer::ViewerSettings v;
-  v.order = EulerOrder::XYZ;
-  v.overlay = viewer::OverlayMode::Sensor;
-  v.overlay_hands = false;
-  v.units = viewer::Units::Metres;
-  v.panels.curves = v.panels.menu = true;
-  v.recent_files = {"/c.bvh", "/a.bvh"};
-  app::PlaybackSource p;
-  p.clock().set_speed(3.0);
-  p.clock().set_loop(true);
-  p.interpolation = InterpolationMode::Linear;
-  c.udp = true;
-  const Settings session = app::settings_from_session(loaded, v, p, c);
-  REQUIRE(save_settings(session, path));
-  const SettingsLoad again = load_settings(path);
-  CHECK(again.warnings.empty());
-  CHECK(again.settings == session);
-  CHECK(again.settings.rotation_order == EulerOrder::XYZ);
-  CHECK(again.settings.overlay == "sensor");
-  CHECK(again.settings.overlay_parts == "body");
-  CHECK(again.settings.units == "m");
-  CHECK(again.settings.panels == std::vector<std::string>{"curves", "menu"});
-  CHECK(again.settings.playback_speed == 3.0);
-  CHECK(again.settings.loop);
-  CHECK(again.settings.recent_files == std::vector<std::string>{"/c.bvh", "/a.bvh"});
-  CHECK(again.settings.protocol == Protocol::Udp);
-  CHECK(again.settings.host == "10.0.0.7");
+  o.view.order = EulerOrder::XYZ;
+  o.view.overlay = viewer::OverlayMode::Sensor;
+  o.view.overlay_hands = false;
+  o.view.units = viewer::Units::Metres;
+  o.view.panels.curves = o.view.panels.menu = true;
+  o.panels = viewer::panels_to_list(o.view.panels);
+  o.view.recent_files = {"/c.bvh", "/a.bvh"};
+  o.speed = 3.0;
+  o.loop = true;
+  o.protocol = Transport::Udp;
+  REQUIRE(save_settings(o, path));
+  app::ViewerOptions again;
+  CHECK(load_settings(path, again).warnings.empty());
+  CHECK(settings_text(again) == settings_text(o));
+  CHECK(again.view.order == EulerOrder::XYZ);
+  CHECK(again.view.overlay == viewer::OverlayMode::Sensor);
+  CHECK(app::get_option(again, "overlay-parts") == "body");
+  CHECK(again.view.units == viewer::Units::Metres);
+  CHECK(again.panels == "curves,menu");
+  CHECK(again.speed == 3.0);
+  CHECK(again.loop);
+  CHECK(again.view.recent_files == std::vector<std::string>{"/c.bvh", "/a.bvh"});
+  CHECK(again.protocol == Transport::Udp);
+  CHECK(again.host == "10.0.0.7");
   viewer::PanelSet panels;
   std::string error;
-  REQUIRE(viewer::parse_panels(app::panels_to_list(v.panels), panels, error));
+  REQUIRE(viewer::parse_panels(again.panels, panels, error));
   CHECK(panels.curves);
   CHECK(panels.menu);
   CHECK_FALSE(panels.bones);
@@ -488,13 +482,13 @@ TEST_CASE("window session: settings.ini read at start, the command line wins, sa
           demo_path().string() + "'",
       "window_session", std::string("timeout 60 ") + mocap::test::kXvfbRun);
   REQUIRE(code == 0);
-  const SettingsLoad saved = load_settings(ini);
-  CHECK(saved.warnings.empty());
-  CHECK(saved.settings.playback_speed == 2.0);  // given: wins, and is what the session ended with
-  CHECK_FALSE(saved.settings.loop);
-  CHECK(saved.settings.overlay == "name");  // not given: from the file, kept
-  CHECK(saved.settings.units == "m");
-  REQUIRE_FALSE(saved.settings.recent_files.empty());
-  CHECK(saved.settings.recent_files[0] == fs::absolute(demo_path()).string());
+  app::ViewerOptions saved;
+  CHECK(load_settings(ini, saved).warnings.empty());
+  CHECK(saved.speed == 2.0);  // given: wins, and is what the session ended with
+  CHECK_FALSE(saved.loop);
+  CHECK(saved.view.overlay == viewer::OverlayMode::Name);  // not given: from the file, kept
+  CHECK(saved.view.units == viewer::Units::Metres);
+  REQUIRE_FALSE(saved.view.recent_files.empty());
+  CHECK(saved.view.recent_files[0] == fs::absolute(demo_path()).string());
   CHECK(fs::exists(dir / "imgui.ini"));  // the window layout, next to the settings
 }

@@ -1,5 +1,6 @@
-// Settings: round trip through the file, tolerance of corrupt files, recent files, the
-// config directory, atomic save.
+// settings.ini (the persisted rows of the options table): round trip through the file,
+// tolerance of corrupt files, the command line winning, recent files, the config directory,
+// atomic save.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "test_support.h"
 
 using namespace mocap;
+using app::ViewerOptions;
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,33 +25,43 @@ fs::path fresh_dir(const std::string& name) {
 void write_text(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
 }
+// Every persisted row, as the file would hold it.
+std::string persisted(const ViewerOptions& o) {
+  return settings_text(o);
+}
 }  // namespace
 
 TEST_CASE("every setting survives a save and a load") {
   const fs::path path = fresh_dir("roundtrip") / "sub" / "settings.ini";  // directory created
-  Settings s;
+  ViewerOptions s;
   s.host = "192.168.1.20";
   s.port = 7002;
-  s.protocol = Protocol::Udp;
-  s.rotation_order = EulerOrder::ZXY;
-  s.variant = NeuronVariant::AxisStudio;
-  s.overlay = "sensor";
-  s.overlay_parts = "hands";
-  s.units = "m";
-  s.panels = {"connection", "bones", "curves"};
-  s.playback_speed = 0.25;
+  s.protocol = Transport::Udp;
+  s.view.order = EulerOrder::ZXY;
+  s.view.variant = NeuronVariant::AxisStudio;
+  s.view.overlay = viewer::OverlayMode::Sensor;
+  s.view.overlay_body = false;  // "hands"
+  s.view.units = viewer::Units::Metres;
+  s.panels = "connection,bones,curves";
+  s.speed = 0.25;
   s.loop = false;
-  s.interpolation = InterpolationMode::Nearest;
-  add_recent_file(s, "/data/a.bvh");
-  add_recent_file(s, "/data/with = sign and spaces.bvh");
+  s.interp = InterpolationMode::Nearest;
+  app::add_recent_file(s.view.recent_files, "/data/a.bvh");
+  app::add_recent_file(s.view.recent_files, "/data/with = sign and spaces.bvh");
   std::string error;
   REQUIRE(save_settings(s, path, &error));
   CHECK(error.empty());
-  const SettingsLoad loaded = load_settings(path);
-  CHECK(loaded.found);
-  CHECK(loaded.warnings.empty());
-  CHECK(loaded.settings == s);
-  CHECK(loaded.settings.recent_files[0] == "/data/with = sign and spaces.bvh");
+  ViewerOptions loaded;
+  const SettingsLoad load = load_settings(path, loaded);
+  CHECK(load.found);
+  CHECK(load.warnings.empty());
+  CHECK(persisted(loaded) == persisted(s));
+  CHECK(loaded.view.order == EulerOrder::ZXY);
+  CHECK(loaded.view.overlay_hands);
+  CHECK_FALSE(loaded.view.overlay_body);
+  CHECK(loaded.speed == 0.25);
+  CHECK(loaded.protocol == Transport::Udp);
+  CHECK(loaded.view.recent_files[0] == "/data/with = sign and spaces.bvh");
   // No temporary file is left beside it.
   int files = 0;
   for (const auto& e : fs::directory_iterator(path.parent_path())) files += e.is_regular_file();
@@ -57,14 +69,29 @@ TEST_CASE("every setting survives a save and a load") {
   // Saving again replaces the file.
   s.port = 9000;
   REQUIRE(save_settings(s, path));
-  CHECK(load_settings(path).settings.port == 9000);
+  ViewerOptions again;
+  load_settings(path, again);
+  CHECK(again.port == 9000);
+}
+
+TEST_CASE("the command line wins over the file - the file's value is still checked") {
+  const fs::path path = fresh_dir("given") / "settings.ini";
+  write_text(path, "units = m\nplayback_speed = 0.5\noverlay = bogus\n");
+  ViewerOptions o;
+  o.given = {"units", "overlay"};
+  const SettingsLoad load = load_settings(path, o);
+  CHECK(o.view.units == viewer::Units::Centimetres);  // given: the default stays
+  CHECK(o.speed == 0.5);
+  REQUIRE(load.warnings.size() == 1);
+  CHECK(load.warnings[0].find("settings.ini:3: overlay must be sensor|id|name|none") == 0);
 }
 
 TEST_CASE("a missing file gives defaults without a warning") {
-  const SettingsLoad loaded = load_settings(fresh_dir("missing") / "settings.ini");
+  ViewerOptions o;
+  const SettingsLoad loaded = load_settings(fresh_dir("missing") / "settings.ini", o);
   CHECK_FALSE(loaded.found);
   CHECK(loaded.warnings.empty());
-  CHECK(loaded.settings == Settings{});
+  CHECK(persisted(o) == persisted(ViewerOptions{}));
 }
 
 TEST_CASE("a corrupt file keeps the defaults for what is bad and warns per line") {
@@ -85,70 +112,73 @@ TEST_CASE("a corrupt file keeps the defaults for what is bad and warns per line"
              "recent.99 = /c.bvh\n"     // 13: beyond the maximum
              "\xff\xfe garbage \x01\n"  // 14: binary junk
              "units =\n");              // 15: empty value
-  const SettingsLoad loaded = load_settings(path);
+  ViewerOptions s;
+  const SettingsLoad loaded = load_settings(path, s);
   CHECK(loaded.found);
-  const Settings& s = loaded.settings;
   CHECK(s.host == "example.org");
   CHECK(s.port == 7001);
-  CHECK(s.protocol == Protocol::Tcp);
-  CHECK(s.rotation_order == EulerOrder::YXZ);
-  CHECK(s.playback_speed == 1.0);
+  CHECK(s.protocol == Transport::Tcp);
+  CHECK(s.view.order == EulerOrder::YXZ);
+  CHECK(s.speed == 1.0);
   CHECK(s.loop == false);
-  CHECK(s.units == "cm");
-  REQUIRE(s.recent_files.size() == 2);
-  CHECK(s.recent_files[0] == "/b.bvh");
-  CHECK(s.recent_files[1] == "/a.bvh");
+  CHECK(s.view.units == viewer::Units::Centimetres);
+  REQUIRE(s.view.recent_files.size() == 2);
+  CHECK(s.view.recent_files[0] == "/b.bvh");
+  CHECK(s.view.recent_files[1] == "/a.bvh");
   REQUIRE(loaded.warnings.size() == 8);
-  CHECK(loaded.warnings[0].find("settings.ini:3:") == 0);
+  CHECK(loaded.warnings[0].find("settings.ini:3: port must be 1..65535") == 0);
   CHECK(loaded.warnings[1].find("settings.ini:4:") == 0);
-  CHECK(loaded.warnings[2].find("settings.ini:5:") == 0);
+  CHECK(loaded.warnings[2].find("settings.ini:5: protocol must be tcp or udp") == 0);
   CHECK(loaded.warnings[3].find("settings.ini:7: unknown key") == 0);
-  CHECK(loaded.warnings[4].find("settings.ini:8:") == 0);
+  CHECK(loaded.warnings[4].find("settings.ini:8: playback_speed must be 0.1..4") == 0);
   CHECK(loaded.warnings[5].find("settings.ini:13:") == 0);
   CHECK(loaded.warnings[6].find("settings.ini:14:") == 0);
-  CHECK(loaded.warnings[7].find("settings.ini:15:") == 0);
+  CHECK(loaded.warnings[7].find("settings.ini:15: units must be cm or m") == 0);
 }
 
 TEST_CASE("an empty or binary file, or a directory in its place, still loads defaults") {
   const fs::path dir = fresh_dir("odd");
   write_text(dir / "empty.ini", "");
-  CHECK(load_settings(dir / "empty.ini").settings == Settings{});
+  const std::string defaults = persisted(ViewerOptions{});
+  ViewerOptions a, b, c;
+  load_settings(dir / "empty.ini", a);
+  CHECK(persisted(a) == defaults);
   std::string junk(4096, '\0');
   for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<char>(i * 37 % 256);
   write_text(dir / "junk.ini", junk);
-  const SettingsLoad loaded = load_settings(dir / "junk.ini");
-  CHECK(loaded.settings == Settings{});
+  const SettingsLoad loaded = load_settings(dir / "junk.ini", b);
+  CHECK(persisted(b) == defaults);
   CHECK_FALSE(loaded.warnings.empty());
   fs::create_directories(dir / "adir.ini");
-  const SettingsLoad from_dir = load_settings(dir / "adir.ini");
-  CHECK(from_dir.settings == Settings{});
+  load_settings(dir / "adir.ini", c);
+  CHECK(persisted(c) == defaults);
 }
 
 TEST_CASE("saving where it cannot reports an error and leaves nothing behind") {
   const fs::path dir = fresh_dir("unwritable");
   write_text(dir / "a-file", "x");
   std::string error;
-  CHECK_FALSE(save_settings(Settings{}, dir / "a-file" / "settings.ini", &error));
+  CHECK_FALSE(save_settings(ViewerOptions{}, dir / "a-file" / "settings.ini", &error));
   CHECK(error.find("a-file") != std::string::npos);
   fs::create_directories(dir / "target-is-dir" / "inside");
-  CHECK_FALSE(save_settings(Settings{}, dir / "target-is-dir", &error));
+  CHECK_FALSE(save_settings(ViewerOptions{}, dir / "target-is-dir", &error));
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
   CHECK(files == 1);  // only a-file: the temporary was removed
 }
 
 TEST_CASE("recent files: most recent first, deduplicated, at most ten") {
-  Settings s;
-  for (int i = 0; i < 15; ++i) add_recent_file(s, "/f" + std::to_string(i) + ".bvh");
-  REQUIRE(s.recent_files.size() == 10);
-  CHECK(s.recent_files.front() == "/f14.bvh");
-  CHECK(s.recent_files.back() == "/f5.bvh");
-  add_recent_file(s, "/f9.bvh");
-  CHECK(s.recent_files.size() == 10);
-  CHECK(s.recent_files.front() == "/f9.bvh");
-  CHECK(std::count(s.recent_files.begin(), s.recent_files.end(), "/f9.bvh") == 1);
-  add_recent_file(s, "");
-  CHECK(s.recent_files.front() == "/f9.bvh");
+  std::vector<std::string> r;
+  for (int i = 0; i < 15; ++i) app::add_recent_file(r, "/f" + std::to_string(i) + ".bvh");
+  REQUIRE(r.size() == 10);
+  CHECK(r.front() == "/f14.bvh");
+  CHECK(r.back() == "/f5.bvh");
+  app::add_recent_file(r, "/f9.bvh");
+  CHECK(r.size() == 10);
+  CHECK(r.front() == "/f9.bvh");
+  CHECK(std::count(r.begin(), r.end(), "/f9.bvh") == 1);
+  app::add_recent_file(r, "");
+  CHECK(r.front() == "/f9.bvh");
 }
 
 TEST_CASE("the config directory follows XDG_CONFIG_HOME, else HOME") {
