@@ -133,6 +133,7 @@ int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& se
   connection_.host = options_.host;
   connection_.port = options_.port;
   connection_.udp = options_.protocol == Transport::Udp;
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
   return 0;
@@ -176,6 +177,7 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
     playback_.clock().play();
     add_recent_file(settings.recent_files, std::filesystem::absolute(path).string());
     scene_.file.message = "opened " + path;
+    reframe_ = true;  // a new file: frame its actor in the view
     if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
   } else if (load_error == "cancelled") {
     scene_.file.message = "cancelled opening " + path;
@@ -189,17 +191,20 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
 bool Session::update(double dt, viewer::ViewerSettings& settings) {
   finish_background_load(settings);
   step_playback(dt);
-  if (!live_) return false;
   // New live frames: the curves and the trail follow them (at their receive time).
-  if (live_->update(scene_, settings, connection_) > 0)
+  if (live_ && live_->update(scene_, settings, connection_) > 0)
     scene_.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
-  // More avatars (or another arrangement): frame them all again.
-  if (scene_.avatars.size() == framed_avatars_ &&
-      settings.avatars_side_by_side == framed_side_by_side_)
-    return false;
+  // A new actor (a file, the live stream taking over, avatars coming or going, another
+  // arrangement): frame them all again, so none starts off screen.
+  const bool changed = reframe_ || scene_.source != framed_source_ ||
+                       scene_.avatars.size() != framed_avatars_ ||
+                       settings.avatars_side_by_side != framed_side_by_side_;
+  if (!changed) return false;
+  reframe_ = false;
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
-  return framed_avatars_ > 1;
+  return true;
 }
 
 void Session::start_open(const std::string& path) {
