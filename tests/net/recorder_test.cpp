@@ -3,8 +3,10 @@
 // new part, a slow disk that stalls nothing, a killed process that leaves takes at the
 // stream's rate; all through real loopback sockets and real files.
 #include <doctest/doctest.h>
+#ifndef _WIN32
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 #include <asio.hpp>
 #include <chrono>
@@ -15,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "child_process.h"
 #include "net_test_support.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
@@ -307,6 +310,9 @@ TEST_CASE("the default write queue holds 60 s of 8 avatars at 120 Hz") {
 }
 
 TEST_CASE("a 120 Hz take killed with SIGKILL reads back at the stream's rate") {
+#ifdef _WIN32
+  MOCAP_POSIX_ONLY("fork and SIGKILL");
+#else
   const fs::path dir = out_dir("killed");
   const Clip clip = make_synthetic_clip(180, 1200, 1.0 / 120.0);
   const std::string path = (dir / "take.bvh").string();
@@ -346,4 +352,5 @@ TEST_CASE("a 120 Hz take killed with SIGKILL reads back at the stream's rate") {
   for (std::size_t i = 0; i < back.frame_count; ++i)
     if (!same_bits(back.frame(i), clip.frame((start + i) % 1200))) ++bad;
   CHECK(bad == 0);
+#endif
 }
