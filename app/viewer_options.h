@@ -54,7 +54,7 @@ namespace mocap::app {
   FIELD(demo, bool, false, "--demo", "", "",                                                   \
         "start the built-in sender with the demo clip and connect to it")                      \
   FIELD(record, std::string, "", "--record", "", "",                                           \
-        "record every received frame to OUT.bvh (avatar k >= 1 to OUT.avatar<k>.bvh)")         \
+        "record every received frame to OUT.bvh")                                              \
   FIELD(overwrite, bool, false, "--overwrite", "", "", "--record may replace existing files")  \
   FIELD(udp_from, std::string, "", "--udp-from", "", "",                                       \
         "--udp: accept datagrams only from HOST (an IP address)")                               \

@@ -96,14 +96,15 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   const fs::path dir = mocap::test::output_dir() / "net" / "cli_exit";
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const std::string viewer = (app_dir() / "mocap-viewer").string();
+  const std::string viewer = program("mocap-viewer");
   int code = -1;
 
   // Three avatars: three takes, each named in the summary; exit 0.
   const fs::path take = dir / "take.bvh";
-  std::string out = run(viewer + " --headless --demo --demo-avatars 3 --record " + take.string() +
-                            " --duration 1.5 2>&1",
-                        code);
+  std::string out =
+      mocap::test::run_command(viewer + " --headless --demo --demo-avatars 3 --record " +
+                                   take.string() + " --duration 1.5 2>&1",
+                               code);
   CAPTURE(out);
   CHECK(code == 0);
   for (const char* name : {"take.bvh", "take.avatar1.bvh", "take.avatar2.bvh"}) {
@@ -120,28 +121,29 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   }();
 
   // The same name again: refused before connecting, the take untouched; exit 1.
-  out = run(viewer + " --headless --demo --record " + take.string() + " --duration 0.5 2>&1", code);
+  out = mocap::test::run_command(
+      viewer + " --headless --demo --record " + take.string() + " --duration 0.5 2>&1", code);
   CHECK(code == 1);
   CHECK(out.find("exists; a take is never overwritten") != std::string::npos);
   CHECK(read_bvh_file(take).frame_count > 10);
   // With --overwrite it records again; exit 0.
-  out = run(
+  out = mocap::test::run_command(
       viewer + " --headless --demo --overwrite --record " + take.string() + " --duration 0.5 2>&1",
       code);
   CHECK(code == 0);
 
   // A folder that does not exist: exit 1, said why.
-  out = run(viewer + " --headless --demo --record " + (dir / "nope" / "t.bvh").string() +
-                " --duration 0.3 2>&1",
-            code);
+  out = mocap::test::run_command(viewer + " --headless --demo --record " +
+                                     (dir / "nope" / "t.bvh").string() + " --duration 0.3 2>&1",
+                                 code);
   CHECK(code == 1);
   CHECK(out.find("does not exist") != std::string::npos);
 
   // Nobody sends: no valid frame, no file, no "recorded" line; exit 1.
   const fs::path none = dir / "none.bvh";
-  out = run(viewer + " --headless --connect 127.0.0.1:1 --record " + none.string() +
-                " --duration 0.5 2>&1",
-            code);
+  out = mocap::test::run_command(viewer + " --headless --connect 127.0.0.1:1 --record " +
+                                     none.string() + " --duration 0.5 2>&1",
+                                 code);
   CHECK(code == 1);
   CHECK(out.find("no valid frame arrived; no file written") != std::string::npos);
   CHECK(out.find("recorded ") == std::string::npos);

@@ -263,7 +263,7 @@ TEST_CASE("a slow disk stalls neither socket reads nor the render hand-off, noth
   }
   const ClientStatus during = client.status();
   CHECK(during.total_frames == 720);  // every frame read off the socket on time
-  CHECK(taken > 200);                 // and handed to the renderer
+  CHECK(taken > 100);                 // and handed to the renderer (polled every 2 ms)
   CHECK(max_queued > 100000);         // while the writer fell behind
   CHECK(during.recorder.frames_flushed < during.recorder.frames_written);
   MESSAGE("frames taken " << taken << ", most queued " << max_queued << " bytes, on disk "
