@@ -18,6 +18,7 @@ endif()
 
 option(MOCAP_BUILD_VIEWER "Build the OpenGL viewer (needs GLFW, ImGui, OSMesa)" ON)
 option(MOCAP_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(MOCAP_BUILD_VIDEO "Build --video and --contact-sheet (needs FFmpeg's libraries)" ON)
 option(MOCAP_FUZZ "Build libFuzzer targets (clang only)" OFF)
 set(MOCAP_SANITIZE "" CACHE STRING "Sanitizers, e.g. address,undefined or thread")
 

@@ -14,6 +14,16 @@ add_library(mocap_app_demo STATIC demo_source.cpp)
 target_include_directories(mocap_app_demo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_app_demo PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
 
+# Clips and contact sheets without GL: FFmpeg encoding of RGBA frames (H.264/MP4, GIF with a
+# palette, VP9/WebM), the encoder thread, the contact sheet's grid, the progress bar.
+if(MOCAP_BUILD_VIDEO)
+  add_library(mocap_video STATIC video_encoder.cpp gif_palette.cpp video_encode_thread.cpp
+                                 contact_sheet.cpp progress_bar.cpp interrupt.cpp)
+  target_include_directories(mocap_video PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mocap_video PUBLIC Threads::Threads PRIVATE PkgConfig::FFMPEG
+                                                                    mocap_warnings)
+endif()
+
 add_executable(mocap-viewer viewer_main.cpp viewer_info.cpp viewer_export.cpp viewer_record.cpp
                             viewer_window.cpp)
 target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
@@ -26,6 +36,13 @@ if(MOCAP_BUILD_VIEWER)
   target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo mocap_app_settings
                                          Threads::Threads PRIVATE mocap_warnings)
+  # --video / --contact-sheet: rendered here, encoded by mocap_video.
+  if(MOCAP_BUILD_VIDEO)
+    target_sources(mocap_app PRIVATE frame_export_file.cpp frame_export_live.cpp)
+    target_link_libraries(mocap_app PUBLIC mocap_video PRIVATE PkgConfig::FFMPEG)
+  else()
+    target_sources(mocap_app PRIVATE frame_export_none.cpp)
+  endif()
   target_compile_definitions(mocap_app PRIVATE MOCAP_HAVE_VIEWER=1)
   target_link_libraries(mocap-viewer PRIVATE mocap_viewer mocap_app)
   target_compile_definitions(mocap-viewer PRIVATE MOCAP_HAVE_VIEWER=1)

@@ -55,6 +55,19 @@ int main(int argc, char** argv) {
                  "panels: comma list of connection,settings,bones,status,help,timeline,curves,"
                  "menu, or all, none (default: none in a --screenshot; in a window connection, "
                  "settings, status, timeline, menu, and bones from 1600 px wide)");
+  cli.add_option("--video", o.video,
+                 "render every frame of FILE (or --range) to OUT.mp4 (H.264), OUT.gif or "
+                 "OUT.webm (VP9) and exit; with --connect/--demo and --duration S, the live view");
+  cli.add_option("--fps", o.fps,
+                 "--video: frames per second (default: the take's or stream's rate)")
+      ->check(CLI::Range(1.0, 240.0));
+  cli.add_option("--contact-sheet", o.contact_sheet,
+                 "render frames of FILE in a grid with frame numbers and times to OUT.png, exit");
+  auto* every = cli.add_option("--every", o.every, "--contact-sheet: a tile every N frames")
+                    ->check(CLI::PositiveNumber);
+  cli.add_option("--count", o.count, "--contact-sheet: K tiles evenly spaced (default 12)")
+      ->check(CLI::Range(1, 400))
+      ->excludes(every);
   cli.add_option("--order", o.order, "rotation order of the live stream (default YXZ)")
       ->check(CLI::IsMember({"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}, CLI::ignore_case));
   cli.add_option("--variant", o.variant, "skeleton names of the live stream")
@@ -91,7 +104,7 @@ int main(int argc, char** argv) {
   if (o.info) return mocap::app::run_info(o);
   if (!o.export_positions.empty()) return mocap::app::run_export_positions(o);
   if (!o.export_angles.empty()) return mocap::app::run_export_angles(o);
-  if (o.headless && o.screenshot.empty() && (!o.connect.empty() || o.demo))
+  if (o.headless && !o.renders_to_file() && (!o.connect.empty() || o.demo))
     return mocap::app::run_headless_record(o);
   return mocap::app::run_viewer(o);
 }

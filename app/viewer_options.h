@@ -42,6 +42,13 @@ struct ViewerOptions {
   std::string select;                   // --select BONE: selected bone (name or stream index)
   std::string units = "cm";             // --units cm|m
 
+  // Clips and contact sheets (app/frame_export.h).
+  std::string video;          // --video OUT.mp4|.gif|.webm: every frame of FILE (or --range)
+  double fps = 0.0;           // --fps N: resample to N frames/s (0: the take's / stream's rate)
+  std::string contact_sheet;  // --contact-sheet OUT.png: frames of FILE in a grid
+  int every = 0;              // --every N: a tile every N frames
+  int count = 0;              // --count K: K tiles evenly spaced (default 12)
+
   // File playback.
   double speed = 1.0;                // --speed X (0.1 .. 4)
   bool loop = true;                  // --loop / --no-loop
@@ -62,6 +69,10 @@ struct ViewerOptions {
   std::vector<std::string> given;
   bool was_given(std::string_view name) const {
     return std::find(given.begin(), given.end(), name) != given.end();
+  }
+  // Renders to a file and exits: a screenshot, a clip or a contact sheet.
+  bool renders_to_file() const {
+    return !screenshot.empty() || !video.empty() || !contact_sheet.empty();
   }
 };
 

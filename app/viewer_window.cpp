@@ -21,6 +21,7 @@ int run_viewer(const ViewerOptions&) {
 #include <filesystem>
 #include <string>
 
+#include "app/frame_export.h"
 #include "app/live_source.h"
 #include "app/playback_source.h"
 #include "app/session_settings.h"
@@ -58,7 +59,7 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
                                         : CameraPreset::Front;
   s.follow_hips = o.camera == "follow";
   // Default panels: none in a screenshot (a clean image); in a window, see below.
-  const bool screenshot = !o.screenshot.empty();
+  const bool screenshot = o.renders_to_file();
   // In a window narrower than 1600 px the bone table would leave the 3D view too little
   // room beside the left column: it starts closed there (B, or View > Bones, opens it).
   const std::string window_panels =
@@ -98,7 +99,7 @@ int find_bone(const viewer::Avatar& av, const std::string& text) {
 // The live source of this run: --connect / --demo connect at once; a window always has
 // one (its Connection panel connects on request); a plain screenshot has none.
 std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string& error) {
-  if (!o.demo && o.connect.empty() && !o.screenshot.empty()) return nullptr;
+  if (!o.demo && o.connect.empty() && o.renders_to_file()) return nullptr;
   LiveOptions options;
   if (o.udp) options.config.transport = Transport::Udp;
   if (!o.connect.empty()) {
@@ -126,6 +127,7 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string
 int run_viewer(const ViewerOptions& command_line) {
   // settings.ini gives the defaults of a window session; the command line wins where given.
   ViewerOptions o = command_line;
+  apply_frame_export_defaults(o);
   const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
   Settings user;
   if (settings_path) {
@@ -138,10 +140,11 @@ int run_viewer(const ViewerOptions& command_line) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
   }
-  if (o.headless && o.screenshot.empty()) {
+  if (o.headless && !o.renders_to_file()) {
     std::fprintf(stderr,
-                 "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png "
-                 "(or --connect/--demo with --record)\n");
+                 "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png, "
+                 "--video OUT.mp4 or --contact-sheet OUT.png (or --connect/--demo with "
+                 "--record)\n");
     return 2;
   }
   if (settings_path && !o.headless) {
@@ -168,7 +171,7 @@ int run_viewer(const ViewerOptions& command_line) {
       return 1;
     }
     install_clip(scene, playback, std::move(clip), o.file);
-    if (!apply_start_options(playback, o, o.screenshot.empty(), error)) {
+    if (!apply_start_options(playback, o, !o.renders_to_file(), error)) {
       std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
       return 2;
     }
@@ -247,6 +250,8 @@ int run_viewer(const ViewerOptions& command_line) {
     scene.record_live_samples(playback.clock().time());
   };
 
+  if (wants_frame_export(o))
+    return run_frame_export(o, {view, scene, playback, live.get(), connection});
   if (!o.screenshot.empty()) {
     if (live) {
       // The first live frames (and --duration S more of the stream), then the picture.

@@ -50,6 +50,18 @@ if(MOCAP_BUILD_TESTS)
     endif()
   endif()
 
+  # Clips, GIFs and contact sheets: the encoder library, and the real mocap-viewer's output
+  # decoded again with libavformat.
+  if(MOCAP_BUILD_VIDEO)
+    mocap_test_suite(mocap_video_tests video video mocap_video PkgConfig::FFMPEG)
+    if(TARGET mocap_video_tests AND MOCAP_BUILD_VIEWER)
+      target_compile_definitions(mocap_video_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
+      target_include_directories(mocap_video_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+      target_link_libraries(mocap_video_tests PRIVATE mocap_viewer)  # stb for the PNGs
+      add_dependencies(mocap_video_tests mocap-viewer)
+    endif()
+  endif()
+
   # Command-line contract of the one-shot file commands (exit codes and output format).
   set(good ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
   set(bad ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_bvh/root-name-missing.bvh)

@@ -1,0 +1,246 @@
+// The real mocap-viewer's --video and --contact-sheet: the output is decoded with libavformat
+// and checked for frame count, rate and size, and frame k against the headless screenshot
+// of frame k (within a codec tolerance); Ctrl+C leaves no file; a live clip of the demo
+// stream; the contact sheet against its golden image.
+#ifdef MOCAP_VIEWER_EXE
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <thread>
+
+#include "image_compare.h"
+#include "test_support.h"
+#include "video_decode.h"
+
+namespace {
+
+using mocap::test::output_dir;
+
+struct Run {
+  int exit_code = -1;
+  std::string output;
+};
+
+std::string quoted(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
+Run viewer(const std::string& args, const std::string& log_name) {
+  const auto log = output_dir() / (log_name + ".log");
+  const std::string command =
+      "'" + std::string(MOCAP_VIEWER_EXE) + "' " + args + " > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  r.output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+std::string demo_clip() {
+  return "'" + (mocap::test::source_dir() / "assets" / "demo.bvh").string() + "'";
+}
+
+// A 60-frame, 60 Hz take whose bounding box never changes: two corner posts fix it, and an
+// arm turns a hand 6 degrees a frame inside it. The camera a screenshot of any frame frames
+// is then the camera of the whole clip, so clip frame k and screenshot k must match.
+std::string turning_clip() {
+  const auto path = output_dir() / "turning-arm-60f.bvh";
+  std::ofstream out(path);
+  out << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n"
+         "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         "  JOINT PostA\n  {\n    OFFSET -50 0 -20\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "    End Site\n    {\n      OFFSET 0 100 0\n    }\n  }\n"
+         "  JOINT PostB\n  {\n    OFFSET 50 0 20\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "    End Site\n    {\n      OFFSET 0 100 0\n    }\n  }\n"
+         "  JOINT Arm\n  {\n    OFFSET 0 50 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "    JOINT Hand\n    {\n      OFFSET 30 0 0\n      CHANNELS 3 Zrotation Xrotation "
+         "Yrotation\n"
+         "      End Site\n      {\n        OFFSET 10 0 0\n      }\n    }\n  }\n}\n"
+         "MOTION\nFrames: 60\nFrame Time: 0.0166666667\n";
+  for (int f = 0; f < 60; ++f)
+    out << "0 0 0 0 0 0 0 0 0 0 0 0 " << f * 6 << " 0 0 " << -f * 3 << " 0 0\n";
+  return quoted(path);
+}
+
+// The headless screenshot of frame `k` with the same view options.
+std::vector<unsigned char> screenshot(int k, const std::string& view_args, const std::string& name,
+                                      const std::string& clip) {
+  const auto png = output_dir() / (name + "-shot-" + std::to_string(k) + ".png");
+  const Run r = viewer("--headless --screenshot " + quoted(png) + " --frame " + std::to_string(k) +
+                           " " + view_args + " " + clip,
+                       name + "-shot");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  return mocap::test::load_png(png).rgba;
+}
+
+// Exports `out` of the turning-arm take's frames 30..59 (every `nth` frame: a GIF plays at
+// most 50 frames/s) and checks it picture by picture against screenshots of the same frames,
+// and that where a frame 5 away differs, the picture is closer to its own frame.
+void check_clip(const std::string& out_name, const char* codec, int nth, double max_mean) {
+  const auto out = output_dir() / out_name;
+  std::filesystem::remove(out);
+  const std::string clip = turning_clip();
+  const std::string view_args = "--size 320x180 --camera front --trail Hand --select Arm";
+  const Run r = viewer(
+      "--headless --video " + quoted(out) + " --range 30:59 " + view_args + " " + clip, out_name);
+  INFO("mocap-viewer said: " << r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::size_t count = 30 / static_cast<std::size_t>(nth);
+  CHECK(r.output.find(std::to_string(count) + "/" + std::to_string(count) + " frames") !=
+        std::string::npos);  // the progress bar
+  CHECK_FALSE(std::filesystem::exists(out.string() + ".part"));
+  const mocap::test::DecodedVideo v = mocap::test::decode_video(out);
+  REQUIRE(v.error.empty());
+  CHECK(v.codec == codec);
+  CHECK(v.width == 320);
+  CHECK(v.height == 180);
+  REQUIRE(v.frames.size() == count);
+  const double rate = 60.0 / nth;
+  if (std::string(codec) != "gif") CHECK(av_q2d(v.rate) == doctest::Approx(rate).epsilon(0.001));
+  CHECK(v.times_s[count - 1] - v.times_s[0] == doctest::Approx((count - 1) / rate).epsilon(0.03));
+  // With the same --range, a screenshot's trail starts at the in frame as the clip's does.
+  const std::string shot_args = view_args + " --range 30:59";
+  for (std::size_t i : {std::size_t{0}, count / 2, count - 1}) {
+    const int k = 30 + static_cast<int>(i) * nth;
+    const auto& picture = v.frames[i];
+    const auto shot = screenshot(k, shot_args, out_name, clip);
+    const int near_k = k < 45 ? k + 5 : k - 5;
+    const auto near_shot = screenshot(near_k, shot_args, out_name, clip);
+    const auto d = mocap::test::frame_difference(picture, shot, 48);
+    std::size_t changed = 0;
+    const double closer = mocap::test::closer_to_first(picture, shot, near_shot, 48, &changed);
+    INFO("frame " << k << ": mean " << d.mean << ", far " << d.far_fraction << "; of the "
+                  << changed << " pixels frame " << near_k << " changes, " << closer
+                  << " are closer to frame " << k);
+    CHECK(d.mean < max_mean);
+    CHECK(d.far_fraction < 0.005);
+    CHECK(changed > 100);
+    CHECK(closer > 0.9);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("--video OUT.mp4: H.264 frames match the screenshots of the same frames") {
+  check_clip("demo-30-59.mp4", "h264", 1, 2.5);
+}
+
+TEST_CASE("--video OUT.gif: a palette GIF, every second frame of 60 Hz, matching the screenshots") {
+  check_clip("demo-30-59.gif", "gif", 2, 2.5);
+}
+
+TEST_CASE("--video OUT.webm: VP9 at the take's rate, --fps resamples") {
+  const auto out = output_dir() / "demo-fps30.webm";
+  std::filesystem::remove(out);
+  // 60 frames of a 60 Hz take at 30 frames/s: frames 0, 2, ..., 58 (30 pictures).
+  const Run r = viewer(
+      "--headless --video " + quoted(out) + " --range 0:59 --fps 30 --size 160x90 " + demo_clip(),
+      "demo-fps30");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const mocap::test::DecodedVideo v = mocap::test::decode_video(out);
+  REQUIRE(v.error.empty());
+  CHECK(v.codec == "vp9");
+  CHECK(v.frames.size() == 30);
+  CHECK(av_q2d(v.rate) == doctest::Approx(30.0));
+}
+
+TEST_CASE("--video refuses what it cannot write, and names why") {
+  const auto dir = output_dir();
+  Run r = viewer("--headless --video " + quoted(dir / "x.avi") + " " + demo_clip(), "video-avi");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("expected a .mp4, .gif or .webm") != std::string::npos);
+  r = viewer("--headless --video " + quoted(dir / "odd.mp4") + " --size 321x180 " + demo_clip(),
+             "video-odd");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("even width and height") != std::string::npos);
+  r = viewer("--headless --video " + quoted(dir / "no-such-dir" / "x.mp4") + " " + demo_clip(),
+             "video-nodir");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("cannot write") != std::string::npos);
+  r = viewer("--headless --video " + quoted(dir / "nofile.mp4"), "video-nofile");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("needs a FILE.bvh") != std::string::npos);
+}
+
+TEST_CASE("Ctrl+C during --video leaves neither the clip nor its part file") {
+  const auto out = output_dir() / "interrupted.mp4";
+  const auto part = std::filesystem::path(out.string() + ".part");
+  std::filesystem::remove(out);
+  std::filesystem::remove(part);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    const std::string clip = (mocap::test::source_dir() / "assets" / "demo.bvh").string();
+    execl(MOCAP_VIEWER_EXE, MOCAP_VIEWER_EXE, "--headless", "--video", out.c_str(), "--size",
+          "320x180", clip.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Interrupt once the part file exists (the encoder is running), within 30 s.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!std::filesystem::exists(part) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  CHECK(std::filesystem::exists(part));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(child, SIGINT);
+  int status = 0;
+  REQUIRE(waitpid(child, &status, 0) == child);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 130);
+  CHECK_FALSE(std::filesystem::exists(out));
+  CHECK_FALSE(std::filesystem::exists(part));
+}
+
+TEST_CASE("--demo --video --duration: the live view at the stream's rate") {
+  const auto out = output_dir() / "live-demo.mp4";
+  std::filesystem::remove(out);
+  const Run r = viewer("--headless --demo --video " + quoted(out) + " --duration 2 --size 160x90",
+                       "live-demo-video");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("0 dropped") != std::string::npos);
+  const mocap::test::DecodedVideo v = mocap::test::decode_video(out);
+  REQUIRE(v.error.empty());
+  CHECK(v.codec == "h264");
+  CHECK(v.width == 160);
+  REQUIRE(v.frames.size() >= 5);  // as many as the view rendered (llvmpipe sets the pace)
+  // The demo sender streams at 60 Hz: the stream's time base, and ~2 s of it.
+  CHECK(v.rate.num > 0);
+  REQUIRE(v.times_s.size() == v.frames.size());
+  CHECK(v.times_s.back() - v.times_s.front() == doctest::Approx(2.0).epsilon(0.25));
+  // Pictures are placed at their frames' receive times: whole 1/60 s steps.
+  for (std::size_t i = 1; i < v.times_s.size(); ++i) {
+    const double steps = (v.times_s[i] - v.times_s[0]) * 60.0;
+    CHECK(std::abs(steps - std::round(steps)) < 0.01);
+  }
+}
+
+TEST_CASE("--contact-sheet: evenly spaced frames with numbers and times (golden)") {
+  const auto png = output_dir() / "contact_sheet_demo.png";
+  std::filesystem::remove(png);
+  const Run r = viewer("--headless --contact-sheet " + quoted(png) +
+                           " --count 6 --size 240x136 --camera side " + demo_clip(),
+                       "contact_sheet_demo");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.output.find("6 frames in 3 columns") != std::string::npos);
+  mocap::test::check_golden("contact_sheet_demo", png);
+  // Tile 1 is frame 96 of 0..479 (6 tiles: 0, 96, 192, 287, 383, 479): its screenshot.
+  const mocap::test::Image sheet = mocap::test::load_png(png);
+  const auto shot =
+      screenshot(96, "--size 240x136 --camera side", "contact_sheet_demo", demo_clip());
+  std::vector<unsigned char> tile(shot.size());
+  const int x0 = 4 + 244, y0 = 4;
+  for (int y = 0; y < 136; ++y)
+    std::copy_n(sheet.at(x0, y0 + y), 240 * 4, tile.begin() + y * 240 * 4);
+  CHECK(mocap::test::frame_difference(tile, shot, 0).far_fraction == 0.0);
+}
+
+#endif  // MOCAP_VIEWER_EXE
