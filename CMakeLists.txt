@@ -38,6 +38,7 @@ if(MOCAP_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/third_party)
 add_subdirectory(third_party)
 add_subdirectory(shaders)
@@ -51,3 +52,23 @@ if(MOCAP_BUILD_TESTS OR MOCAP_FUZZ)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# cmake --install: the programs, their man pages and bash completions, the desktop entry,
+# icon and .bvh MIME type. cpack -G DEB: a .deb of the same, its Depends worked out by
+# dpkg-shlibdeps from the Debian libraries the programs link.
+set(CPACK_PACKAGE_NAME mocap-viewer)
+set(CPACK_PACKAGE_VENDOR "mocap-viewer")
+set(CPACK_PACKAGE_CONTACT "mocap-viewer maintainers <mocap-viewer@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "live Perception Neuron motion capture viewer and BVH player")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Shows the 59-bone Perception Neuron skeleton live from Axis Neuron / Perception Axis\n\
+(TCP or UDP BVH stream), records it losslessly to .bvh, plays .bvh files, renders\n\
+screenshots, clips (MP4, GIF, WebM) and contact sheets headless.")
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
+include(CPack)

@@ -9,6 +9,7 @@
 #include <exception>
 #include <thread>
 
+#include "app/command_docs.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
                  "stop after N frames (default: the clip, or endless with --loop)");
   cli.add_option("--avatar-name", o.avatar_name, "avatar name (default Avatar00, Avatar01, ...)");
   cli.add_flag("--wait", o.wait_for_client, "hold the first frame until a client connects");
+  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::sim_command_doc(cli))) return 0;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

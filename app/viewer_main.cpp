@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "app/command_docs.h"
 #include "app/viewer_options.h"
 
 using mocap::app::ViewerOptions;
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   auto* config = cli.add_option("--config", o.config, "settings file to read and save");
   cli.add_flag("--no-config", o.no_config, "neither read nor save the settings file")
       ->excludes(config);
+  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::viewer_command_doc(cli))) return 0;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

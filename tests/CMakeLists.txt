@@ -62,6 +62,20 @@ if(MOCAP_BUILD_TESTS)
     endif()
   endif()
 
+  # Installing: into a temporary prefix (programs run from there), and the .deb unpacked.
+  if(MOCAP_BUILD_VIEWER AND MOCAP_BUILD_VIDEO AND NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME "install: cmake --install into a temporary prefix, programs run from there"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME "install: cpack -G DEB, unpacked with dpkg-deb -x"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties("install: cmake --install into a temporary prefix, programs run from there"
+                         "install: cpack -G DEB, unpacked with dpkg-deb -x"
+                         PROPERTIES LABELS install PASS_REGULAR_EXPRESSION "PASS\n"
+                                    FAIL_REGULAR_EXPRESSION "FAIL:" RUN_SERIAL ON)
+  endif()
+
   # Command-line contract of the one-shot file commands (exit codes and output format).
   set(good ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
   set(bad ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_bvh/root-name-missing.bvh)
@@ -87,10 +101,16 @@ if(MOCAP_BUILD_TESTS)
     if(stem MATCHES "^render" AND NOT MOCAP_BUILD_VIEWER)
       continue()  # a render benchmark needs the viewer library
     endif()
+    if(stem MATCHES "video" AND NOT MOCAP_BUILD_VIDEO)
+      continue()  # and a video one the encoder
+    endif()
     add_executable(bench_${stem} ${src})
     target_link_libraries(bench_${stem} PRIVATE mocap_stream mocap_test_support mocap_warnings)
     if(stem MATCHES "^render")
       target_link_libraries(bench_${stem} PRIVATE mocap_viewer)
+    endif()
+    if(stem MATCHES "video")
+      target_link_libraries(bench_${stem} PRIVATE mocap_video mocap_assets)
     endif()
   endforeach()
 endif()

@@ -232,14 +232,15 @@ TEST_CASE("--contact-sheet: evenly spaced frames with numbers and times (golden)
   REQUIRE(r.exit_code == 0);
   CHECK(r.output.find("6 frames in 3 columns") != std::string::npos);
   mocap::test::check_golden("contact_sheet_demo", png);
-  // Tile 1 is frame 96 of 0..479 (6 tiles: 0, 96, 192, 287, 383, 479): its screenshot.
+  // Tile 0 is frame 0, pixel for pixel its screenshot (the sheet keeps that tile's camera
+  // for every tile, so poses compare at one scale; the tiles 0, 96, 192, 287, 383, 479 are
+  // checked by contact_sheet_frames and the golden).
   const mocap::test::Image sheet = mocap::test::load_png(png);
   const auto shot =
-      screenshot(96, "--size 240x136 --camera side", "contact_sheet_demo", demo_clip());
+      screenshot(0, "--size 240x136 --camera side", "contact_sheet_demo", demo_clip());
   std::vector<unsigned char> tile(shot.size());
-  const int x0 = 4 + 244, y0 = 4;
   for (int y = 0; y < 136; ++y)
-    std::copy_n(sheet.at(x0, y0 + y), 240 * 4, tile.begin() + y * 240 * 4);
+    std::copy_n(sheet.at(4, 4 + y), 240 * 4, tile.begin() + y * 240 * 4);
   CHECK(mocap::test::frame_difference(tile, shot, 0).far_fraction == 0.0);
 }
 
