@@ -39,14 +39,14 @@ std::string bash_word(std::string_view text) {
   return out;
 }
 
+}  // namespace
+
 bool mentions_path(std::string_view help, std::string_view value) {
   for (std::string_view word : {".bvh", ".png", ".csv", ".mp4", "OUT", "FILE", "PATH"})
     if (help.find(word) != std::string_view::npos || value.find(word) != std::string_view::npos)
       return true;
   return false;
 }
-
-}  // namespace
 
 std::string man_page(const CommandDoc& doc, std::string_view version) {
   std::ostringstream m;

@@ -42,10 +42,13 @@ std::string bash_completion(const CommandDoc& doc);
 // ("OUT.png", "FILE", "PATH").
 std::vector<DocOption> doc_options_of(const CLI::App& cli);
 
+// True when a help text or value name speaks of a file ("OUT.png", "FILE", "PATH", ".bvh").
+bool mentions_path(std::string_view help, std::string_view value);
+
 // When the only argument is --print-man-page or --print-bash-completion: prints it, true.
 bool print_docs_if_asked(int argc, char** argv, const CommandDoc& doc);
 
-// The two programs' pages (app/program_docs.cpp): the text around their options.
+// The two programs' pages (app/viewer_docs.cpp, app/program_docs.cpp).
 CommandDoc viewer_command_doc(const CLI::App& cli);
 CommandDoc sim_command_doc(const CLI::App& cli);
 

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/session_settings.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
 
@@ -68,8 +67,8 @@ void show_tpose(viewer::Scene& scene, const viewer::ViewerSettings& s) {
 
 }  // namespace
 
-Session::Session(std::optional<std::filesystem::path> settings_path, Settings user)
-    : settings_path_(std::move(settings_path)), user_(std::move(user)) {
+Session::Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options)
+    : settings_path_(std::move(settings_path)), options_(std::move(options)) {
   scene_.avatars.emplace_back();
 }
 
@@ -90,12 +89,12 @@ int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& se
     }
     playback_.update_avatar(scene_.avatars[0]);
     playback_.describe(scene_);
-    if (settings_path_) add_recent_file(user_, std::filesystem::absolute(o.file).string());
+    if (settings_path_)
+      add_recent_file(settings.recent_files, std::filesystem::absolute(o.file).string());
   } else {
     scene_.avatars[0].name = "T-pose";
     show_tpose(scene_, settings);
   }
-  settings.recent_files = user_.recent_files;
   if (!o.select.empty()) {
     scene_.selected_joint = find_bone(scene_.avatars[0], o.select);
     if (scene_.selected_joint < 0) {
@@ -130,7 +129,10 @@ int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& se
     record.record_path = o.record;
     live_->handle(record, settings);
   }
-  apply_settings_to_connection(user_, connection_);
+  // The Connection panel's fields (settings.ini's host, port, protocol).
+  connection_.host = options_.host;
+  connection_.port = options_.port;
+  connection_.udp = options_.protocol == Transport::Udp;
   framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
@@ -173,8 +175,7 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
     install_clip(scene_, playback_, std::move(*loaded), path);
     if (live_) live_->release_scene();  // the file now drives the scene
     playback_.clock().play();
-    add_recent_file(user_, std::filesystem::absolute(path).string());
-    settings.recent_files = user_.recent_files;
+    add_recent_file(settings.recent_files, std::filesystem::absolute(path).string());
     scene_.file.message = "opened " + path;
     reframe_ = true;  // a new file: frame its actor in the view
     if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
@@ -243,7 +244,18 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
 
 void Session::save(const viewer::ViewerSettings& settings) const {
   if (!settings_path_) return;
-  const Settings saved = settings_from_session(user_, settings, playback_, connection_);
+  // What the session ended with, into the persisted rows of the options.
+  ViewerOptions saved = options_;
+  saved.view = settings;
+  saved.panels = viewer::panels_to_list(settings.panels);
+  saved.speed = playback_.clock().speed();
+  saved.loop = playback_.clock().loop();
+  saved.interp = playback_.interpolation;
+  if (saved.view.recent_files.size() > kMaxRecentFiles)
+    saved.view.recent_files.resize(kMaxRecentFiles);
+  if (!connection_.host.empty()) saved.host = connection_.host;
+  if (connection_.port >= 1 && connection_.port <= 65535) saved.port = connection_.port;
+  saved.protocol = connection_.udp ? Transport::Udp : Transport::Tcp;
   if (std::string save_error; !save_settings(saved, *settings_path_, &save_error))
     std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
 }
