@@ -143,9 +143,8 @@ int run_viewer(const ViewerOptions& command_line) {
   settings.deterministic = o.renders_to_file();
   if (o.headless && !o.renders_to_file()) {
     std::fprintf(stderr,
-                 "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png, "
-                 "--video OUT.mp4 or --contact-sheet OUT.png (or --connect/--demo with "
-                 "--record)\n");
+                 "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png "
+                 "(or --connect/--demo with --record)\n");
     return 2;
   }
   if (settings_path && !o.headless) {

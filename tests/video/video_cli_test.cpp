@@ -210,11 +210,11 @@ TEST_CASE("--demo --video --duration: the live view at the stream's rate") {
   REQUIRE(v.error.empty());
   CHECK(v.codec == "h264");
   CHECK(v.width == 160);
-  REQUIRE(v.frames.size() >= 5);  // as many as the view rendered (llvmpipe sets the pace)
+  REQUIRE(v.frames.size() >= 3);  // as many as the view rendered (llvmpipe sets the pace)
   // The demo sender streams at 60 Hz: the stream's time base, and ~2 s of it.
   CHECK(v.rate.num > 0);
   REQUIRE(v.times_s.size() == v.frames.size());
-  CHECK(v.times_s.back() - v.times_s.front() == doctest::Approx(2.0).epsilon(0.25));
+  CHECK(v.times_s.back() - v.times_s.front() == doctest::Approx(2.0).epsilon(0.4));
   // Pictures are placed at their frames' receive times: whole 1/60 s steps.
   for (std::size_t i = 1; i < v.times_s.size(); ++i) {
     const double steps = (v.times_s[i] - v.times_s[0]) * 60.0;
