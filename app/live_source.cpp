@@ -239,6 +239,9 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
   if (status.snapshot != last_snapshot_) {
     last_snapshot_ = status.snapshot;
     fill_view(status, view);
+    // The status line names the target the client really talks to (after a reconnect to
+    // another port too, before its first frame).
+    if (drives_scene_ && !take_over_) name_target(status, scene.source);
     live_scene_.fill_flags(view, static_cast<double>(steady_now_ns()) * 1e-9);
   }
   // Countdowns move every frame, not only at the status rate.
@@ -251,8 +254,19 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
   return applied;
 }
 
+void LiveSource::name_target(const ClientStatus& s, std::string& out) const {
+  char text[176];
+  if (demo_ && s.port == demo_->port() && s.transport == Transport::Tcp)
+    std::snprintf(text, sizeof text, "demo");
+  else
+    std::snprintf(text, sizeof text, "live %s:%u%s", s.host.data(), static_cast<unsigned>(s.port),
+                  s.transport == Transport::Udp ? " (UDP)" : "");
+  if (out != text) out.assign(text);  // in place: no allocation once it has its size
+}
+
 void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   v.stalled = s.stalled;
+  v.live_shown = drives_scene_;
   // Strings are assigned in place: once they have their size, a refresh allocates nothing.
   v.available = true;
   v.state = view_state(s.state);

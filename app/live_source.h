@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
+#include "stream/analysis/sensor_health.h"
 #include "stream/model/frame.h"
 #include "stream/model/neuron_skeleton.h"
-#include "stream/analysis/sensor_health.h"
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
 #include "viewer/scene.h"
@@ -100,6 +100,7 @@ class LiveSource {
 
  private:
   void fill_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void name_target(const ClientStatus& status, std::string& out) const;
   void connect_now();
 
   std::unique_ptr<StreamServer> demo_;

@@ -11,7 +11,6 @@ namespace mocap::viewer {
 
 void ConnectionPanel::draw(PanelContext& ctx) {
   const ConnectionView& c = ctx.connection;
-  UiRequests& requests = ctx.requests;
   if (ctx.layout.connection.empty()) return;
   if (!begin_docked("Connection", &ctx.settings.panels.connection, ctx.layout.connection)) {
     ImGui::End();
@@ -24,24 +23,10 @@ void ConnectionPanel::draw(PanelContext& ctx) {
       std::snprintf(record_buffer_, sizeof record_buffer_, "%s", c.record_path.c_str());
     fields_loaded_ = true;
   }
-  const bool live = c.state == ConnectionView::State::Connected ||
-                    c.state == ConnectionView::State::Connecting ||
-                    c.state == ConnectionView::State::Retrying;
-  if (ImGui::InputText("host", host_buffer_, sizeof host_buffer_)) requests.host = host_buffer_;
-  if (ImGui::InputInt("port", &port_value_)) {
-    port_value_ = std::clamp(port_value_, 1, 65535);
-    requests.port = port_value_;
-  }
-  int protocol = c.udp ? 1 : 0;
-  if (ImGui::RadioButton("TCP", &protocol, 0)) requests.udp = false;
-  ImGui::SameLine();
-  if (ImGui::RadioButton("UDP", &protocol, 1)) requests.udp = true;
-  ImGui::SameLine(0, 20);
-  if (!live) {
-    if (ImGui::Button("Connect")) requests.connect = true;
-  } else if (ImGui::Button("Disconnect")) {
-    requests.disconnect = true;
-  }
+  // The Record button first: nothing above it changes height, so it never moves.
+  draw_record_bar(ctx);
+  ImGui::Separator();
+  draw_endpoint(ctx);
   const ImVec4 state_colour =
       c.state == ConnectionView::State::Connected  ? ImVec4(0.4f, 0.9f, 0.4f, 1)
       : c.state == ConnectionView::State::Error    ? ImVec4(1, 0.4f, 0.35f, 1)
@@ -53,14 +38,18 @@ void ConnectionPanel::draw(PanelContext& ctx) {
     ImGui::SameLine();
     ImGui::TextDisabled("(no live client in this run)");
   }
-  if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", c.error.c_str());
+  if (!c.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.35f, 1));
+    ImGui::TextWrapped("%s", c.error.c_str());  // wrapped: never cut off
+    ImGui::PopStyleColor();
+  }
   if (c.available) draw_live_state(c);
   ImGui::Text("%.1f frames/s  %.1f kB/s", c.frames_per_second, c.bytes_per_second / 1000.0);
   if (c.available) draw_network_health(c);
   ImGui::Text("%llu frames, %llu bytes", static_cast<unsigned long long>(c.frames_total),
               static_cast<unsigned long long>(c.bytes_total));
   ImGui::Text("format: %s", c.format.empty() ? "-" : c.format.c_str());
-  ImGui::Text("layout: %s", c.layout.empty() ? "-" : c.layout.c_str());
+  ImGui::TextWrapped("layout: %s", c.layout.empty() ? "-" : c.layout.c_str());
   if (c.bad_frames.empty()) {
     ImGui::TextDisabled("bad frames: none");
   } else {
@@ -75,12 +64,74 @@ void ConnectionPanel::draw(PanelContext& ctx) {
     for (const std::string& a : c.avatars) ImGui::BulletText("%s", a.c_str());
   }
   if (c.available) draw_sensor_flags(c);
-  draw_recording(ctx);
+  if (c.available) draw_recording_details(ctx);
   ImGui::End();
 }
 
+// Host, port (Enter in either reconnects to it), protocol, Connect / Disconnect.
+void ConnectionPanel::draw_endpoint(PanelContext& ctx) {
+  const ConnectionView& c = ctx.connection;
+  UiRequests& requests = ctx.requests;
+  const bool live = c.state == ConnectionView::State::Connected ||
+                    c.state == ConnectionView::State::Connecting ||
+                    c.state == ConnectionView::State::Retrying;
+  const int enter_key = ImGui::GetKeyIndex(ImGuiKey_Enter);
+  bool enter = false;
+  if (ImGui::InputText("host", host_buffer_, sizeof host_buffer_,
+                       ImGuiInputTextFlags_EnterReturnsTrue))
+    enter = true;
+  if (ImGui::IsItemEdited() || enter) requests.host = host_buffer_;
+  if (ImGui::InputInt("port", &port_value_, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    port_value_ = std::clamp(port_value_, 1, 65535);
+    requests.port = port_value_;
+    enter = enter || ImGui::IsKeyPressed(enter_key, false);
+  }
+  int protocol = c.udp ? 1 : 0;
+  if (ImGui::RadioButton("TCP", &protocol, 0)) requests.udp = false;
+  ImGui::SameLine();
+  if (ImGui::RadioButton("UDP", &protocol, 1)) requests.udp = true;
+  ImGui::SameLine(0, 20);
+  if (!live) {
+    if (ImGui::Button("Connect")) requests.connect = true;
+  } else if (ImGui::Button("Disconnect")) {
+    requests.disconnect = true;
+  }
+  if (enter) {  // connect (again) to what the fields say
+    requests.host = host_buffer_;
+    requests.port = port_value_;
+    requests.disconnect = live;
+    requests.connect = true;
+  }
+}
+
+// Start / Stop recording, REC with the time and frames, and the file to record to.
+void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
+  const ConnectionView& c = ctx.connection;
+  if (!c.recording) {
+    if (ImGui::Button("Start recording", ImVec2(130, 0))) {
+      ctx.requests.record_start = true;
+      ctx.requests.record_path = record_buffer_;
+    }
+  } else {
+    if (ImGui::Button("Stop recording", ImVec2(130, 0))) ctx.requests.record_stop = true;
+    ImGui::SameLine();
+    const auto s = static_cast<long long>(c.record_elapsed_s);
+    if (c.record_waiting)
+      ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC (waiting for a frame)");
+    else
+      ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC %02lld:%02lld:%02lld  %llu frames",
+                         s / 3600, s / 60 % 60, s % 60,
+                         static_cast<unsigned long long>(c.record_frames));
+  }
+  ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
+}
+
 void ConnectionPanel::draw_live_state(const ConnectionView& c) {
-  if (!c.reason.empty() && c.reason != c.error) ImGui::TextDisabled("%s", c.reason.c_str());
+  if (!c.reason.empty() && c.reason != c.error) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("%s", c.reason.c_str());
+    ImGui::PopStyleColor();
+  }
   if (c.state == ConnectionView::State::Retrying && c.retry_in_s >= 0.0) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "next try in %.1f s", c.retry_in_s);
@@ -139,30 +190,14 @@ void ConnectionPanel::draw_sensor_flags(const ConnectionView& c) {
   }
 }
 
-void ConnectionPanel::draw_recording(PanelContext& ctx) {
+// Below the sensors: a failed recording, and the last take to open.
+void ConnectionPanel::draw_recording_details(PanelContext& ctx) {
   const ConnectionView& c = ctx.connection;
-  ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
-  if (!c.recording) {
-    if (ImGui::Button("Start recording")) {
-      ctx.requests.record_start = true;
-      ctx.requests.record_path = record_buffer_;
-    }
-  } else {
-    if (ImGui::Button("Stop recording")) ctx.requests.record_stop = true;
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC");
+  if (!c.record_error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.35f, 1));
+    ImGui::TextWrapped("recording failed: %s", c.record_error.c_str());
+    ImGui::PopStyleColor();
   }
-  if (!c.available) return;
-  if (c.recording) {
-    ImGui::SameLine();
-    if (c.record_waiting)
-      ImGui::TextDisabled("waiting for the first frame");
-    else
-      ImGui::Text("%.1f s  %llu frames", c.record_elapsed_s,
-                  static_cast<unsigned long long>(c.record_frames));
-  }
-  if (!c.record_error.empty())
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "recording failed: %s", c.record_error.c_str());
   if (!c.recording && !c.last_take.empty()) {
     ImGui::TextDisabled("last take: %s (%llu frames)", c.last_take.c_str(),
                         static_cast<unsigned long long>(c.record_frames));

@@ -23,7 +23,9 @@ class ConnectionPanel {
   void draw_live_state(const ConnectionView& c);
   void draw_network_health(const ConnectionView& c);
   void draw_sensor_flags(const ConnectionView& c);
-  void draw_recording(PanelContext& ctx);
+  void draw_record_bar(PanelContext& ctx);
+  void draw_endpoint(PanelContext& ctx);
+  void draw_recording_details(PanelContext& ctx);
 
   char host_buffer_[128] = "127.0.0.1";
   int port_value_ = 7001;
@@ -72,6 +74,12 @@ class BoneTable {
 
 // The status line along the bottom: source, frame, timing, camera, labels, selection.
 class StatusLine {
+ public:
+  static void draw(PanelContext& ctx);
+};
+
+// The live banner inside the 3D view (viewer/live_banner.cpp).
+class LiveBanner {
  public:
   static void draw(PanelContext& ctx);
 };

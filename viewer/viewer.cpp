@@ -136,6 +136,7 @@ void Viewer::draw_panels(Scene& scene, const ConnectionView& connection) {
   PanelContext ctx{scene,   connection,          settings_, requests_,   rig_,
                    layout_, pending_screenshot_, message_,  smoothed_dt_};
   const PanelSet& open = settings_.panels;
+  LiveBanner::draw(ctx);
   if (open.connection) connection_panel_.draw(ctx);
   if (open.settings) settings_panel_.draw(ctx);
   if (open.bones) bone_table_.draw(ctx);

@@ -47,7 +47,8 @@ struct ViewerSettings {
 struct ConnectionView {
   enum class State : std::uint8_t { Disconnected, Connecting, Connected, Error, Retrying };
   State state = State::Disconnected;
-  bool available = false;  // false until the app wires a client: the panel says so
+  bool available = false;   // false until the app wires a client: the panel says so
+  bool live_shown = false;  // the 3D view shows live data (the banner then always says how it is)
   std::string host = "127.0.0.1";
   int port = 7001;
   bool udp = false;
