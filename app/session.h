@@ -21,8 +21,8 @@ namespace mocap::app {
 class Session {
  public:
   // `settings_path`: the settings.ini this run reads and saves (none for screenshots);
-  // `user` its contents.
-  Session(std::optional<std::filesystem::path> settings_path, Settings user);
+  // `options` the run's options, settings.ini already read under the command line.
+  Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options);
 
   // Avatar 0 from FILE (or the Neuron T-pose), the start options, --select and --trail.
   // Returns 0, or the exit code after printing the error.
@@ -54,7 +54,7 @@ class Session {
   void start_open(const std::string& path);
 
   std::optional<std::filesystem::path> settings_path_;
-  Settings user_;
+  ViewerOptions options_;  // saved on exit with what the session ended with
   viewer::Scene scene_;
   viewer::ConnectionView connection_;  // without a live source: shows "disconnected"
   PlaybackSource playback_;
