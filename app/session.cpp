@@ -34,10 +34,17 @@ int find_bone(const viewer::Avatar& av, const std::string& text) {
 }
 
 // The live source of this run: --connect / --demo connect at once; a window always has
-// one (its Connection panel connects on request); a plain screenshot has none.
-std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string& error) {
+// one; a plain screenshot has none. A window started with neither (and no file) restores
+// the last real endpoint from settings.ini and connects to it (`restore`).
+std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, bool restore,
+                                             std::string& error) {
   if (!o.demo && o.connect.empty() && !o.screenshot.empty()) return nullptr;
   LiveOptions options;
+  if (o.connect.empty() && !o.demo) {  // the Connection panel's saved fields
+    options.config.host = o.host;
+    options.config.port = static_cast<std::uint16_t>(o.port);
+    options.config.transport = o.protocol;
+  }
   if (o.udp) options.config.transport = Transport::Udp;
   if (!o.connect.empty()) {
     const auto parsed = parse_endpoint(o.connect, options.config);
@@ -47,7 +54,8 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, std::string
     }
     options.config = *parsed;
   }
-  options.connect_on_start = o.demo || !o.connect.empty();
+  restore = restore && o.connect.empty() && !o.demo && o.file.empty();
+  options.connect_on_start = o.demo || !o.connect.empty() || restore;
   options.demo_avatars = o.demo ? o.demo_avatars : 0;
   options.health.freeze_seconds = o.health_frozen_s;
   options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
@@ -70,6 +78,8 @@ void show_tpose(viewer::Scene& scene, const viewer::ViewerSettings& s) {
 Session::Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options)
     : settings_path_(std::move(settings_path)), options_(std::move(options)) {
   scene_.avatars.emplace_back();
+  std::error_code ec;
+  had_settings_file_ = settings_path_ && std::filesystem::exists(*settings_path_, ec);
 }
 
 int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& settings) {
@@ -118,7 +128,7 @@ int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& se
 
 int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& settings) {
   std::string error;
-  live_ = make_live_source(o, error);
+  live_ = make_live_source(o, had_settings_file_, error);
   if (!live_ && !error.empty()) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
@@ -253,9 +263,13 @@ void Session::save(const viewer::ViewerSettings& settings) const {
   saved.interp = playback_.interpolation;
   if (saved.view.recent_files.size() > kMaxRecentFiles)
     saved.view.recent_files.resize(kMaxRecentFiles);
-  if (!connection_.host.empty()) saved.host = connection_.host;
-  if (connection_.port >= 1 && connection_.port <= 65535) saved.port = connection_.port;
-  saved.protocol = connection_.udp ? Transport::Udp : Transport::Tcp;
+  // The endpoint the session ended on, unless it was the demo's own (a random port that
+  // means nothing next time): then the saved one stays.
+  if (!(live_ && live_->source_text() == "demo")) {
+    if (!connection_.host.empty()) saved.host = connection_.host;
+    if (connection_.port >= 1 && connection_.port <= 65535) saved.port = connection_.port;
+    saved.protocol = connection_.udp ? Transport::Udp : Transport::Tcp;
+  }
   if (std::string save_error; !save_settings(saved, *settings_path_, &save_error))
     std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
 }

@@ -54,7 +54,8 @@ class Session {
   void start_open(const std::string& path);
 
   std::optional<std::filesystem::path> settings_path_;
-  ViewerOptions options_;  // saved on exit with what the session ended with
+  ViewerOptions options_;           // saved on exit with what the session ended with
+  bool had_settings_file_ = false;  // settings.ini existed at start: its endpoint is a real one
   viewer::Scene scene_;
   viewer::ConnectionView connection_;  // without a live source: shows "disconnected"
   PlaybackSource playback_;

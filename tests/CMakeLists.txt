@@ -54,6 +54,13 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
     set_tests_properties("golden: window: every short key tap counts at 10 fps" PROPERTIES
       LABELS golden TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS: every tap counted")
+    # Host, port and protocol across three runs of the window: --connect, plain, --demo.
+    add_test(NAME "golden: window: connection settings persist and a plain start connects"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/connection_settings_test.sh
+                     $<TARGET_FILE:mocap-viewer> $<TARGET_FILE:mocap-stream-sim>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh ${CMAKE_CURRENT_BINARY_DIR}/output)
+    set_tests_properties("golden: window: connection settings persist and a plain start connects"
+      PROPERTIES LABELS golden TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS: the real endpoint persists")
   endif()
 
   # Command-line contract of the one-shot file commands (exit codes and output format).
