@@ -241,7 +241,8 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
     fill_view(status, view);
     // The status line names the target the client really talks to (after a reconnect to
     // another port too, before its first frame).
-    if (drives_scene_ && !take_over_) name_target(status, scene.source);
+    const bool shows_live = scene.source.rfind("live ", 0) == 0 || scene.source == "demo";
+    if (drives_scene_ && (!take_over_ || shows_live)) name_target(status, scene.source);
     live_scene_.fill_flags(view, static_cast<double>(steady_now_ns()) * 1e-9);
   }
   // Countdowns move every frame, not only at the status rate.

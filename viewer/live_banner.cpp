@@ -27,6 +27,16 @@ float banner_line(ImDrawList* dl, ImVec2 at, ImU32 colour, const char* text, flo
   return hi.y + 4.0f;
 }
 
+// The client's reason without the target and the countdown the banner already shows
+// ("127.0.0.1:9 (tcp): Connection refused; retrying in 4 s" -> "Connection refused").
+void short_reason(const std::string& reason, char (&out)[160]) {
+  std::size_t from = reason.find("): ");
+  from = from == std::string::npos ? 0 : from + 3;
+  std::size_t to = reason.find("; retrying", from);
+  if (to == std::string::npos) to = reason.size();
+  std::snprintf(out, sizeof out, "%.*s", static_cast<int>(to - from), reason.c_str() + from);
+}
+
 // The connection line's text and colour.
 ImU32 connection_line(const ConnectionView& c, bool deterministic, char (&text)[384]) {
   using S = ConnectionView::State;
@@ -53,11 +63,14 @@ ImU32 connection_line(const ConnectionView& c, bool deterministic, char (&text)[
     case S::Connecting:
       std::snprintf(text, sizeof text, "connecting to %s:%d%s", c.host.c_str(), c.port, udp);
       return kOrange;
-    case S::Retrying:
+    case S::Retrying: {
+      char reason[160];
+      short_reason(c.reason, reason);
       std::snprintf(text, sizeof text, "NO SIGNAL from %s:%d%s, retrying in %.0f s (%s)",
                     c.host.c_str(), c.port, udp, c.retry_in_s < 0 ? 0.0 : c.retry_in_s,
-                    c.reason.empty() ? "no sender" : c.reason.c_str());
+                    reason[0] ? reason : "no sender");
       return kRed;
+    }
     case S::Error:
       std::snprintf(text, sizeof text, "ERROR %s:%d%s: %s", c.host.c_str(), c.port, udp,
                     c.error.c_str());
