@@ -6,8 +6,9 @@
 // growth of the process's peak working set stands for VmHWM (a crash ends the whole run).
 #include <doctest/doctest.h>
 #ifdef _WIN32
-#include <psapi.h>
 #include <windows.h>
+// (psapi.h needs windows.h first)
+#include <psapi.h>
 
 #include <future>
 #include <memory>
