@@ -48,13 +48,15 @@ class Session {
   viewer::Scene& scene() { return scene_; }
   viewer::ConnectionView& connection() { return connection_; }
   LiveSource* live() { return live_.get(); }
+  PlaybackSource& playback() { return playback_; }  // --video, --contact-sheet
 
  private:
   void finish_background_load(viewer::ViewerSettings& settings);
   void start_open(const std::string& path);
 
   std::optional<std::filesystem::path> settings_path_;
-  ViewerOptions options_;  // saved on exit with what the session ended with
+  ViewerOptions options_;           // saved on exit with what the session ended with
+  bool had_settings_file_ = false;  // settings.ini existed at start: its endpoint is a real one
   viewer::Scene scene_;
   viewer::ConnectionView connection_;  // without a live source: shows "disconnected"
   PlaybackSource playback_;

@@ -28,6 +28,7 @@ int run_viewer(const ViewerOptions&) {
 #include <string>
 #include <thread>
 
+#include "app/frame_export.h"
 #include "app/session.h"
 #include "app/settings.h"
 #include "viewer/render_backend.h"
@@ -44,7 +45,7 @@ bool start_panels(const ViewerOptions& o, viewer::PanelSet& panels, std::string&
   const std::string window_panels =
       std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
   const std::string list = !o.panels.empty()       ? o.panels
-                           : !o.screenshot.empty() ? std::string("none")
+                           : o.renders_to_file()   ? std::string("none")
                                                    : window_panels;
   if (!viewer::parse_panels(list, panels, error)) {
     error = "--panels: " + error;
@@ -128,6 +129,7 @@ void run_window(Session& session, viewer::Viewer& view, double duration) {
 int run_viewer(const ViewerOptions& command_line) {
   // settings.ini gives the defaults of a window session; the command line wins where given.
   ViewerOptions o = command_line;
+  apply_frame_export_defaults(o);
   const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
   if (settings_path)
     for (const std::string& w : load_settings(*settings_path, o).warnings)
@@ -138,8 +140,8 @@ int run_viewer(const ViewerOptions& command_line) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
   }
-  settings.deterministic = !o.screenshot.empty();
-  if (o.headless && o.screenshot.empty()) {
+  settings.deterministic = o.renders_to_file();
+  if (o.headless && !o.renders_to_file()) {
     std::fprintf(stderr,
                  "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png "
                  "(or --connect/--demo with --record)\n");
@@ -168,6 +170,9 @@ int run_viewer(const ViewerOptions& command_line) {
   if (session.scene().selected_joint >= 0)
     view.select(session.scene(), 0, session.scene().selected_joint);
   if (const int rc = session.start_live(o, view.settings())) return rc;
+  if (wants_frame_export(o))
+    return run_frame_export(o, {view, session.scene(), session.playback(), session.live(),
+                                session.connection()});
   if (!o.screenshot.empty()) return write_screenshot(session, view, o);
   run_window(session, view, o.duration);
   session.save(view.settings());

@@ -60,6 +60,39 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
     set_tests_properties("golden: window: every short key tap counts at 10 fps" PROPERTIES
       LABELS golden TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS: every tap counted")
+    # Host, port and protocol across three runs of the window: --connect, plain, --demo.
+    add_test(NAME "golden: window: connection settings persist and a plain start connects"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/connection_settings_test.sh
+                     $<TARGET_FILE:mocap-viewer> $<TARGET_FILE:mocap-stream-sim>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh ${CMAKE_CURRENT_BINARY_DIR}/output)
+    set_tests_properties("golden: window: connection settings persist and a plain start connects"
+      PROPERTIES LABELS golden TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS: the real endpoint persists")
+  endif()
+
+  # Clips, GIFs and contact sheets: the encoder library, and the real mocap-viewer's output
+  # decoded again with libavformat.
+  if(MOCAP_BUILD_VIDEO)
+    mocap_test_suite(mocap_video_tests video video mocap_video PkgConfig::FFMPEG)
+    if(TARGET mocap_video_tests AND MOCAP_BUILD_VIEWER)
+      target_compile_definitions(mocap_video_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
+      target_include_directories(mocap_video_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+      target_link_libraries(mocap_video_tests PRIVATE mocap_viewer)  # stb for the PNGs
+      add_dependencies(mocap_video_tests mocap-viewer)
+    endif()
+  endif()
+
+  # Installing: into a temporary prefix (programs run from there), and the .deb unpacked.
+  if(MOCAP_BUILD_VIEWER AND MOCAP_BUILD_VIDEO AND NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME "install: cmake --install into a temporary prefix, programs run from there"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    add_test(NAME "install: cpack -G DEB, unpacked with dpkg-deb -x"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR})
+    set_tests_properties("install: cmake --install into a temporary prefix, programs run from there"
+                         "install: cpack -G DEB, unpacked with dpkg-deb -x"
+                         PROPERTIES LABELS install PASS_REGULAR_EXPRESSION "PASS\n"
+                                    FAIL_REGULAR_EXPRESSION "FAIL:" RUN_SERIAL ON)
   endif()
 
   # Command-line contract of the one-shot file commands (exit codes and output format).
@@ -106,10 +139,16 @@ if(MOCAP_BUILD_TESTS)
     if(stem MATCHES "^render" AND NOT MOCAP_BUILD_VIEWER)
       continue()  # a render benchmark needs the viewer library
     endif()
+    if(stem MATCHES "video" AND NOT MOCAP_BUILD_VIDEO)
+      continue()  # and a video one the encoder
+    endif()
     add_executable(bench_${stem} ${src})
     target_link_libraries(bench_${stem} PRIVATE mocap_stream mocap_test_support mocap_warnings)
     if(stem MATCHES "^render")
       target_link_libraries(bench_${stem} PRIVATE mocap_viewer)
+    endif()
+    if(stem MATCHES "video")
+      target_link_libraries(bench_${stem} PRIVATE mocap_video mocap_assets)
     endif()
   endforeach()
 endif()
