@@ -1,6 +1,7 @@
 # tests/: doctest suites run by CTest, golden images, benchmarks (print figures) and fuzzers.
 #   unit/    stream/ logic, no threads, no GL          -> label unit
 #   net/     real loopback sockets and threads          -> label net (also run under TSan)
+#   threads/ the app's threads (LiveSource, loader, demo sender), no GL -> label threads (TSan)
 #   golden/  OSMesa screenshots against PNG baselines   -> label golden
 #   bench/   one program per benchmark, not timed tests (run by tests/run-benchmarks.sh)
 #   fuzz/    libFuzzer targets, clang with MOCAP_FUZZ=ON
@@ -43,6 +44,7 @@ if(MOCAP_BUILD_TESTS)
   mocap_test_suite(mocap_net_tests net net)
   mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
   if(MOCAP_BUILD_VIEWER)
+    mocap_test_suite(mocap_thread_tests threads threads mocap_app)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")

@@ -2,84 +2,136 @@
 # The whole test suite from nothing: installs missing Debian packages, then builds and runs
 #   release  every test (unit, net, golden) in an optimised build
 #   asan     every test again under AddressSanitizer + UndefinedBehaviorSanitizer
-#   tsan     the threaded tests (label net) under ThreadSanitizer
+#   tsan     every threaded test (labels net, threads) under ThreadSanitizer
 #   fuzz     each libFuzzer target for MOCAP_FUZZ_SECONDS (default 60) from its committed corpus
 #   soak     the 60-second soak test (emulator at 1000 Hz -> client -> recorder)
-# MOCAP_STAGES="release asan" picks stages. Ends with one line: "total: N passed, N failed".
+# MOCAP_STAGES="release asan" picks stages. Nothing is retried: a test that fails once is a
+# failure. Skipped tests are listed by name with their reason. Ends with one line:
+#   total: N passed, N failed, N skipped
+# A stage is a function stage_NAME; adding one is adding a function and its name to `stages`.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
+# ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
+# objects another tree of the project compiled on this machine.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 stages=${MOCAP_STAGES:-release asan tsan fuzz soak}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
 passed=0
 failed=0
+skipped=0
 failures=()
+skips=()
+times=()
 
-third_party/install-deps.sh || { echo "total: 0 passed, 1 failed"; exit 1; }
+third_party/install-deps.sh || { echo "total: 0 passed, 1 failed, 0 skipped"; exit 1; }
 
 note() { printf '\n=== %s ===\n' "$*"; }
-record() {  # record NAME EXIT_CODE [PASSED FAILED]
-  if [ "$2" -eq 0 ]; then passed=$((passed + ${3:-1})); else failed=$((failed + ${4:-1})); failures+=("$1"); fi
+record() {  # record NAME EXIT_CODE: one result that is not a CTest test
+  if [ "$2" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); failures+=("$1"); fi
 }
-build() {  # build PRESET
-  cmake --preset "$1" >"build-$1.log" 2>&1 && cmake --build --preset "$1" >>"build-$1.log" 2>&1
+build() {  # build PRESET [TARGET...]: configure and build (only TARGETs when given)
+  local preset=$1; shift
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  cmake --preset "$preset" >"build-$preset.log" 2>&1 &&
+    cmake --build --preset "$preset" "${targets[@]}" >>"build-$preset.log" 2>&1
   local rc=$?
-  [ $rc -ne 0 ] && tail -n 60 "build-$1.log"
+  [ $rc -ne 0 ] && tail -n 60 "build-$preset.log"
   return $rc
 }
-run_ctest() {  # run_ctest PRESET [ctest args...]
+# The reason a skipped test gave: its "SKIPPED: ..." line in CTest's full log.
+skip_reason() {  # skip_reason PRESET TEST_NAME
+  awk -v name="$2" '
+    index($0, "Testing: " name) && substr($0, index($0, "Testing: ") + 9) == name { inside = 1; next }
+    inside && /SKIPPED:/ { sub(/.*SKIPPED: */, ""); print; exit }
+    inside && index($0, "\"" name "\" end time") { exit }' \
+    "build/$1/Testing/Temporary/LastTest.log" 2>/dev/null
+}
+run_ctest() {  # run_ctest PRESET [ctest args...]: every test once, counted by its outcome
   local preset=$1; shift
   local log="ctest-$preset.log"
-  # A test that fails is run once more (timing tests on a shared 2-core machine); a real
-  # failure fails twice, and the first failure stays in the log.
-  ctest --preset "$preset" --repeat until-pass:2 "$@" 2>&1 | tee "$log"
+  ctest --preset "$preset" "$@" 2>&1 | tee "$log"
   local rc=${PIPESTATUS[0]}
-  local total ok bad
+  local total bad skip name
+  # CTest's closing lists name each test that failed and each that did not run (skipped).
   total=$(sed -n 's/.*tests failed out of \([0-9]*\).*/\1/p' "$log" | tail -n 1)
-  bad=$(sed -n 's/.* \([0-9]*\) tests failed out of.*/\1/p' "$log" | tail -n 1)
-  total=${total:-0}; bad=${bad:-0}; ok=$((total - bad))
-  [ "$rc" -ne 0 ] && [ "$bad" -eq 0 ] && bad=1
-  passed=$((passed + ok)); failed=$((failed + bad))
-  [ "$bad" -ne 0 ] && failures+=("ctest $preset")
+  bad=0; skip=0
+  while IFS= read -r name; do
+    bad=$((bad + 1)); failures+=("$preset: $name")
+  done < <(ctest_list "$log" "The following tests FAILED:")
+  while IFS= read -r name; do
+    skip=$((skip + 1)); skips+=("$preset: $name: $(skip_reason "$preset" "$name")")
+  done < <(ctest_list "$log" "The following tests did not run:")
+  # ctest failed but named no test (it crashed, or found no tests).
+  if [ "$rc" -ne 0 ] && [ "$bad" -eq 0 ]; then bad=1; failures+=("ctest $preset (exit $rc)"); fi
+  passed=$((passed + ${total:-0} - bad - skip)); failed=$((failed + bad))
+  skipped=$((skipped + skip))
+}
+# The test names of one of CTest's closing lists ("\t 12 - name (Failed)").
+ctest_list() {  # ctest_list LOG HEADING
+  awk -v heading="$2" '
+    $0 == heading { inside = 1; next }
+    inside && /^[ \t]+[0-9]+ - / { sub(/^[ \t]+[0-9]+ - /, ""); sub(/ \([^()]*\)$/, ""); print; next }
+    inside { inside = 0 }' "$1"
+}
+
+stage_release() {
+  note "release: build"
+  if build release; then note "release: ctest"; run_ctest release -E "^soak"
+  else record "build release" 1; fi
+}
+stage_asan() {
+  note "asan: build"
+  if build asan; then note "asan: ctest"; run_ctest asan -E "^soak"
+  else record "build asan" 1; fi
+}
+stage_tsan() {
+  # Only the programs with threads: the net suite, the threads suite (LiveSource, the
+  # background loader, the demo sender, headless) and the programs they start.
+  note "tsan: build"
+  if build tsan mocap_net_tests mocap_thread_tests mocap-viewer mocap-stream-sim; then
+    note "tsan: ctest -L 'net|threads'"; run_ctest tsan -E "^soak"
+  else record "build tsan" 1; fi
+}
+stage_fuzz() {
+  note "fuzz: build"
+  if ! build fuzz; then record "build fuzz" 1; return; fi
+  local fuzzer name work
+  for fuzzer in build/fuzz/tests/fuzz_*; do
+    [ -x "$fuzzer" ] || continue
+    name=${fuzzer##*/fuzz_}
+    work=$(mktemp -d)
+    cp -r "tests/fuzz/corpus/$name/." "$work/" 2>/dev/null || true
+    note "fuzz: $name for ${fuzz_seconds}s"
+    (cd "$work" && "$root/$fuzzer" -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 \
+       -timeout=10 -print_final_stats=1 "$work" 2>&1 | tail -n 25)
+    record "fuzz $name" "${PIPESTATUS[0]}"
+    rm -rf "$work"
+  done
+}
+stage_soak() {
+  if [ ! -x build/release/tests/mocap_soak_tests ]; then
+    note "soak: build"
+    build release mocap_soak_tests || { record "build soak" 1; return; }
+  fi
+  note "soak: 60 s"
+  run_ctest release -L soak
 }
 
 mkdir -p build
 for stage in $stages; do
-  case $stage in
-    release|asan)
-      note "$stage: build"
-      if build "$stage"; then
-        note "$stage: ctest"
-        run_ctest "$stage" -E "^soak"
-      else record "build $stage" 1; fi ;;
-    tsan)
-      note "tsan: build"
-      if build tsan; then note "tsan: ctest -L net"; run_ctest tsan -E "^soak"; else record "build tsan" 1; fi ;;
-    fuzz)
-      note "fuzz: build"
-      if build fuzz; then
-        for fuzzer in build/fuzz/tests/fuzz_*; do
-          [ -x "$fuzzer" ] || continue
-          name=${fuzzer##*/fuzz_}
-          work=$(mktemp -d)
-          cp -r "tests/fuzz/corpus/$name/." "$work/" 2>/dev/null || true
-          note "fuzz: $name for ${fuzz_seconds}s"
-          (cd "$work" && "$root/$fuzzer" -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 \
-             -timeout=10 -print_final_stats=1 "$work" 2>&1 | tail -n 25)
-          record "fuzz $name" "${PIPESTATUS[0]}"
-          rm -rf "$work"
-        done
-      else record "build fuzz" 1; fi ;;
-    soak)
-      if [ -d build/release ]; then
-        note "soak: 60 s"
-        run_ctest release -L soak
-      fi ;;
-    *) echo "unknown stage $stage"; record "stage $stage" 1 ;;
-  esac
+  if ! declare -F "stage_$stage" >/dev/null; then
+    echo "unknown stage $stage"; record "stage $stage" 1; continue
+  fi
+  start=$(date +%s)
+  "stage_$stage"
+  times+=("$stage $(( $(date +%s) - start )) s")
 done
 
 note "summary"
+printf 'stage time: %s\n' "${times[@]}"
+[ ${#skips[@]} -gt 0 ] && printf 'skipped: %s\n' "${skips[@]}"
 [ ${#failures[@]} -gt 0 ] && printf 'failed: %s\n' "${failures[@]}"
-echo "total: $passed passed, $failed failed"
+echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]

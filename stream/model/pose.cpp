@@ -1,6 +1,9 @@
 // Forward kinematics over a depth-first joint list (parents always come before children).
 #include "stream/model/pose.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace mocap {
 
 Pose::Pose(const Skeleton& skeleton) { resize(skeleton); }
@@ -30,6 +33,14 @@ glm::mat4 local_transform(const Joint& joint, std::span<const float> values) {
 }
 
 void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose& pose) {
+  // Checked every call (two compares): a short frame would read past its values.
+  if ((!values.empty() && values.size() != skeleton.values_per_frame) ||
+      pose.joint_global.size() != skeleton.joints.size() ||
+      pose.end_site_position.size() != skeleton.end_sites.size())
+    throw std::invalid_argument("evaluate_pose: " + std::to_string(values.size()) +
+                                " values for a skeleton of " +
+                                std::to_string(skeleton.values_per_frame) +
+                                " (or a pose sized for another skeleton)");
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
     const glm::mat4 local = local_transform(joint, values);

@@ -24,7 +24,8 @@ struct Pose {
 // its OFFSET otherwise, and R composes its rotation channels intrinsically in listed order.
 glm::mat4 local_transform(const Joint& joint, std::span<const float> frame_values);
 
-// Fills `pose` (which must be sized for `skeleton`). `values` may be empty: the rest pose.
+// Fills `pose` (which must be sized for `skeleton`). `values` may be empty: the rest pose;
+// otherwise exactly skeleton.values_per_frame of them. Throws std::invalid_argument else.
 void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose& pose);
 
 }  // namespace mocap

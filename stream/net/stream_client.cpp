@@ -4,10 +4,12 @@
 #include "stream/net/stream_client.h"
 
 #include <algorithm>
+#include <atomic>
 #include <asio.hpp>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 #include <vector>
@@ -107,6 +109,8 @@ struct StreamClient::Impl final : FrameSink {
   using udp = asio::ip::udp;
 
   Options options;
+  std::atomic<std::thread::id> consumer{};  // the one thread that takes frames and status
+  void check_consumer();
   asio::io_context io{1};
   asio::executor_work_guard<asio::io_context::executor_type> work{io.get_executor()};
   tcp::socket tcp_socket{io};
@@ -590,7 +594,24 @@ void StreamClient::stop_recording() {
   asio::post(impl_->io, [impl = impl_.get()] { impl->stop_recording(); });
 }
 
+// The single-consumer rule, enforced: one relaxed load a call once the owner is known.
+void StreamClient::Impl::check_consumer() {
+  const std::thread::id me = std::this_thread::get_id();
+  std::thread::id owner = consumer.load(std::memory_order_relaxed);
+  if (owner == me) return;
+  if (owner == std::thread::id{} && consumer.compare_exchange_strong(owner, me)) return;
+  std::fprintf(stderr,
+               "StreamClient: take_frame()/status() called from a second thread; they are for "
+               "one consumer thread (release_consumer() hands over)\n");
+  std::abort();
+}
+
+void StreamClient::release_consumer() {
+  impl_->consumer.store(std::thread::id{});
+}
+
 bool StreamClient::take_frame(std::size_t avatar) {
+  impl_->check_consumer();
   return avatar < kMaxAvatars && impl_->frames[avatar].take();
 }
 
@@ -599,6 +620,7 @@ const Frame& StreamClient::frame(std::size_t avatar) const {
 }
 
 const ClientStatus& StreamClient::status() {
+  impl_->check_consumer();
   impl_->status_buffer.take();
   return impl_->status_buffer.read();
 }

@@ -151,6 +151,10 @@ class StreamClient {
   const Frame& frame(std::size_t avatar) const;
   // Takes the newest status snapshot (if any) and returns it.
   const ClientStatus& status();
+  // take_frame() and status() move the triple buffers' read index, so the first thread
+  // that calls either owns them: a call from another thread aborts with a message. After
+  // that thread is gone (joined), this hands the client to the next caller.
+  void release_consumer();
 
  private:
   struct Impl;

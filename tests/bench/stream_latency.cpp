@@ -1,6 +1,7 @@
-// Latency over loopback at 120 Hz: from the emulator handing a frame's bytes to the socket
-// to that frame being readable from the client's triple buffer (a consumer spinning on
-// take_frame). Same-run baseline: a bare blocking TCP read of frames of the same size.
+// Latency over loopback at 120 Hz: from the emulator beginning to encode a frame to that
+// frame being readable from the client's triple buffer (a consumer spinning on take_frame).
+// Same-run baseline, like for like: the same frames, count and rate, the clock started at
+// the same point (before encoding), written to a bare socket and read by a blocking read().
 //   bench_stream_latency [--frames N] [--rate HZ] [--format text|binary] [--spin hard|yield]
 #include <algorithm>
 #include <asio.hpp>
@@ -36,16 +37,19 @@ void print_row(const char* what, const Percentiles& p) {
   std::printf("  %-46s p50 %8.1f us   p99 %8.1f us   max %8.1f us\n", what, p.p50, p.p99, p.max);
 }
 
-// Baseline: the same byte count written at the same rate to a plain socket, read by a
-// thread blocked in read(); latency = read returned - just before write().
-std::vector<double> bare_tcp_latency(std::size_t frame_bytes, std::size_t frames, double rate) {
+// Baseline, like for like: the same frames (the same clip, the same count, the same rate),
+// encoded by the same encoder, written to a plain socket and read by a thread blocked in
+// read(). Its clock starts where the measure's does: just before the frame is encoded.
+// Every frame is padded to `frame_bytes` so the reader knows where one ends.
+std::vector<double> bare_tcp_latency(const Clip& clip, WireFormat format, std::size_t frame_bytes,
+                                     std::size_t frames, double rate) {
   asio::io_context io;
   asio::ip::tcp::acceptor acceptor(io, {asio::ip::make_address("127.0.0.1"), 0});
   asio::ip::tcp::socket writer(io), reader(io);
   writer.connect(acceptor.local_endpoint());
   acceptor.accept(reader);
   writer.set_option(asio::ip::tcp::no_delay(true));
-  std::vector<std::int64_t> sent(frames, 0);
+  std::vector<std::atomic<std::int64_t>> began(frames);
   std::vector<double> latency;
   latency.reserve(frames);
   std::thread rx([&] {
@@ -53,20 +57,27 @@ std::vector<double> bare_tcp_latency(std::size_t frame_bytes, std::size_t frames
     for (std::size_t i = 0; i < frames; ++i) {
       asio::read(reader, asio::buffer(buf));
       const std::int64_t now = steady_now_ns();
-      std::uint32_t k = 0;
-      std::memcpy(&k, buf.data(), sizeof k);
-      latency.push_back(static_cast<double>(now - sent[k]) * 1e-3);
+      latency.push_back(static_cast<double>(now - began[i].load(std::memory_order_acquire)) * 1e-3);
     }
   });
-  std::vector<std::uint8_t> buf(frame_bytes, 0);
+  std::vector<float> values(clip.skeleton.values_per_frame);
+  std::vector<std::uint8_t> buf;
+  buf.reserve(frame_bytes);
+  EncodeOptions eo;
+  eo.format = format;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < frames; ++i) {
     std::this_thread::sleep_until(
         start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                     std::chrono::duration<double>(static_cast<double>(i) / rate)));
-    const auto k = static_cast<std::uint32_t>(i);
-    std::memcpy(buf.data(), &k, sizeof k);
-    sent[i] = steady_now_ns();
+    const auto src = clip.frame(i % clip.frame_count);
+    std::copy(src.begin(), src.end(), values.begin());
+    values[0] = static_cast<float>(i);
+    began[i].store(steady_now_ns(), std::memory_order_release);
+    buf.clear();
+    eo.frame_index = static_cast<std::uint32_t>(i);
+    encode_frame(values, eo, buf);
+    buf.resize(frame_bytes, 0);
     asio::write(writer, asio::buffer(buf));
   }
   rx.join();
@@ -150,24 +161,40 @@ int main(int argc, char** argv) {
   for (std::size_t k = 0; k < frames; ++k) {
     if (!taken[k]) continue;
     const std::int64_t a = after[k].load(), b = before[k].load();
-    // The client can take a frame before the server thread gets back from write(): that
-    // is a latency below the clock's resolution of this hand-over; count it as 0.
-    if (a) from_write.push_back(std::max(0.0, static_cast<double>(taken[k] - a) * 1e-3));
+    // Not clamped: the client can take a frame before the server thread gets back from
+    // write(), and then this figure is negative (it is printed as measured).
+    if (a) from_write.push_back(static_cast<double>(taken[k] - a) * 1e-3);
     if (b) from_encode.push_back(static_cast<double>(taken[k] - b) * 1e-3);
     from_receive.push_back(static_cast<double>(taken[k] - received[k]) * 1e-3);
   }
   std::printf("  frames taken %zu of %zu (skipped by the consumer: %zu)\n", got, frames, skipped);
   const Percentiles w = percentiles(from_write), e = percentiles(from_encode);
-  print_row("write() returned -> readable in the buffer", w);
   print_row("encode began -> readable in the buffer", e);
+  print_row("write() returned -> readable (not clamped)", w);
   print_row("read completed (receive stamp) -> taken", percentiles(from_receive));
 
-  const std::size_t frame_bytes = wf == WireFormat::Text ? 3000 : 64 + 4 * values;
-  const Percentiles base =
-      percentiles(bare_tcp_latency(frame_bytes, std::min<std::size_t>(frames, 2000), rate));
-  print_row("baseline: bare blocking TCP write -> read", base);
-  std::printf("  ratio (encode began -> readable) / baseline: p50 %.2fx, p99 %.2fx\n",
-              e.p50 / base.p50, e.p99 / base.p99);
+  // The same clip, frame count and rate; the longest encoded frame fixes the padded size.
+  std::size_t frame_bytes = 0;
+  {
+    std::vector<std::uint8_t> probe;
+    EncodeOptions eo;
+    eo.format = wf;
+    eo.frame_index = static_cast<std::uint32_t>(frames);
+    std::vector<float> v(values);
+    for (std::size_t f = 0; f < clip.frame_count; ++f) {
+      const auto src = clip.frame(f);
+      std::copy(src.begin(), src.end(), v.begin());
+      v[0] = static_cast<float>(frames);
+      probe.clear();
+      encode_frame(v, eo, probe);
+      frame_bytes = std::max(frame_bytes, probe.size());
+    }
+  }
+  const Percentiles base = percentiles(bare_tcp_latency(clip, wf, frame_bytes, frames, rate));
+  print_row("baseline: encode began -> bare blocking TCP read", base);
+  std::printf(
+      "  ratio (encode began -> readable) / baseline, %zu frames each: p50 %.2fx, p99 %.2fx\n",
+      frames, e.p50 / base.p50, e.p99 / base.p99);
   std::printf("  target p99 < 200 us: %s\n", e.p99 < 200.0 ? "met" : "NOT met");
   return 0;
 }

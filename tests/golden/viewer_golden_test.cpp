@@ -208,9 +208,10 @@ TEST_CASE("the GLFW window path (under Xvfb) renders the same image as OSMesa") 
                      "window_headless")
               .exit_code == 0);
   const Image a = mocap::test::load_png(window_png), b = mocap::test::load_png(headless_png);
-  const auto r = mocap::test::compare_images(a, b, 16);
+  const mocap::test::GoldenTolerance tolerance;
+  const auto r = mocap::test::compare_images(a, b, tolerance.channel);
   CHECK(r.same_size);
-  CHECK(r.fraction() < 0.005);
+  CHECK(mocap::test::passes(r, tolerance));
 }
 
 TEST_CASE("the window plays a clip and closes after --duration") {

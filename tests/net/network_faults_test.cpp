@@ -65,7 +65,10 @@ class RenderLoop {
   ~RenderLoop() { stop(); }
   void stop() {
     stop_ = true;
-    if (thread_.joinable()) thread_.join();
+    if (thread_.joinable()) {
+      thread_.join();
+      client_.release_consumer();  // the loop is gone: the test's thread may consume now
+    }
   }
   ClientStatus status() {
     std::lock_guard lock(mutex_);

@@ -134,6 +134,7 @@ TEST_CASE("1000 Hz for MOCAP_SOAK_SECONDS: no frame lost, no error, flat memory"
   REQUIRE(wait_for([&] { return server.clients() == 0; }, 10.0));
   stop = true;
   consumer.join();
+  client.release_consumer();  // the render loop is gone: this thread reads the status now
 
   // The client has seen the close; every frame has passed the recorder.
   ClientStatus st{};

@@ -4,6 +4,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
+#include <stdexcept>
 
 #include "stream/model/euler.h"
 #include "stream/model/pose.h"
@@ -68,4 +69,19 @@ TEST_CASE("position channels replace the OFFSET, rotations follow") {
   CHECK(pose.joint_position(1).x == doctest::Approx(1));
   CHECK(pose.joint_position(1).z == doctest::Approx(3 - 10));
   CHECK(pose.end_site_position[0].y == doctest::Approx(2 + 5));
+}
+
+TEST_CASE("evaluate_pose refuses values or a pose that do not fit the skeleton") {
+  Skeleton s;
+  s.add_joint("Root", -1, {0, 0, 0}, {Channel::Xposition, Channel::Yposition, Channel::Zposition});
+  s.add_joint("Child", 0, {1, 0, 0}, {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation});
+  Pose pose(s);
+  const float six[] = {0, 0, 0, 0, 0, 0};
+  CHECK_NOTHROW(evaluate_pose(s, six, pose));
+  CHECK_NOTHROW(evaluate_pose(s, {}, pose));  // the rest pose
+  CHECK_THROWS_AS(evaluate_pose(s, std::span<const float>(six, 5), pose), std::invalid_argument);
+  const float seven[] = {0, 0, 0, 0, 0, 0, 0};
+  CHECK_THROWS_AS(evaluate_pose(s, seven, pose), std::invalid_argument);
+  Pose other;  // sized for no skeleton
+  CHECK_THROWS_AS(evaluate_pose(s, six, other), std::invalid_argument);
 }

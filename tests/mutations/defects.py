@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""The deliberate defects of tests/mutations/run-mutations.sh, and their applier.
+
+Each defect is a list of (file, old text, new text) edits; every old text must occur exactly
+once, or the defect "did not apply" (the code moved: update the edit, do not drop it).
+  defects.py list            names and what each breaks
+  defects.py apply NAME DIR  applies NAME to the source tree DIR
+"""
+import pathlib
+import sys
+
+DEFECTS = {
+    "offset-plus-position": (
+        "position channels are added to the OFFSET instead of replacing it",
+        [("stream/model/pose.cpp",
+          "t[static_cast<int>(axis_of(c))] = v;",
+          "t[static_cast<int>(axis_of(c))] += v;")]),
+    "euler-extrinsic": (
+        "rotation channels compose extrinsically (R = Rz*Rx*Ry for YXZ)",
+        [("stream/model/pose.cpp",
+          "r = r * axis_rotation(axis_of(c), v);",
+          "r = axis_rotation(axis_of(c), v) * r;")]),
+    "recorder-drops-a-frame": (
+        "the recorder silently drops the 8th frame it is given",
+        [("stream/net/recorder.cpp",
+          "  append_motion_line(values, buffer_);\n",
+          "  static int seen = 0;\n  if (++seen == 8) return fd_ >= 0;\n"
+          "  append_motion_line(values, buffer_);\n")]),
+    "datacount-off-by-one": (
+        "the binary header's DataCount is read one short",
+        [("stream/net/frame_decoder.cpp",
+          "cur.count = read_u16(h + 6);",
+          "cur.count = read_u16(h + 6) - 1u;")]),
+    "accept-nan": (
+        "NaN and Inf values are accepted (text and binary)",
+        [("stream/net/frame_decoder.cpp",
+          "exponent_all_ones |= static_cast<std::uint32_t>((bits & 0x7F800000u) == 0x7F800000u);",
+          "(void)exponent_all_ones;"),
+         ("stream/bvh/motion_line.cpp",
+          "if (!std::isfinite(v)) return Status::NonFinite;",
+          "")]),
+    "swap-hands": (
+        "the left and right hand bones swap names",
+        [("stream/model/neuron_skeleton.cpp",
+          '{16, 10, "RightHand", "RH",',
+          '{16, 10, "LeftHand", "LH",'),
+         ("stream/model/neuron_skeleton.cpp",
+          '{39, 14, "LeftHand", "LH",',
+          '{39, 14, "RightHand", "RH",')]),
+    "sensor-ids-shifted": (
+        "every sensor ID is shown one higher",
+        [("viewer/scene.cpp",
+          "ji.sensor_id = bones[b].sensor_id;",
+          "ji.sensor_id = bones[b].sensor_id ? bones[b].sensor_id + 1 : 0;")]),
+    "table-units-wrong": (
+        "the bone table's positions are divided by 100 in cm and shown raw in m",
+        [("viewer/panels.cpp",
+          "exact(metres ? v / 100.0f : v, buf)",
+          "exact(metres ? v : v / 100.0f, buf)")]),
+    "units-m-shown-for-cm": (
+        "the bone table shows metres when centimetres are asked (--units m for cm)",
+        [("viewer/panels.cpp",
+          "const bool metres = settings_.units == Units::Metres;",
+          "const bool metres = true;")]),
+    "finger-2-degrees": (
+        "LeftHandIndex2 bends 2 degrees more about Z than its values say",
+        [("stream/model/pose.cpp",
+          "  glm::mat4 m(r);\n",
+          '  if (joint.name == "LeftHandIndex2") r = r * axis_rotation(Axis::Z, 2.0f);\n'
+          "  glm::mat4 m(r);\n")]),
+}
+
+
+def apply(name, root):
+    root = pathlib.Path(root)
+    _, edits = DEFECTS[name]
+    for rel, old, new in edits:
+        path = root / rel
+        text = path.read_text()
+        if text.count(old) != 1:
+            sys.exit(f"{name}: did not apply: {rel} has {text.count(old)} of {old!r}")
+        path.write_text(text.replace(old, new))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) == 2 and sys.argv[1] == "list":
+        for k, (what, _) in DEFECTS.items():
+            print(f"{k}\t{what}")
+    elif len(sys.argv) == 4 and sys.argv[1] == "apply":
+        apply(sys.argv[2], sys.argv[3])
+    else:
+        sys.exit(__doc__)
