@@ -9,15 +9,16 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <filesystem>
 #include <functional>
+#include <new>
 #include <span>
 #include <thread>
 #include <vector>
 
 #include "app/demo_source.h"
 #include "app/live_source.h"
+#include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
@@ -41,6 +42,9 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
+// This operator new is malloc, so free is its match; GCC, seeing both inlined around a
+// new-expression, cannot tell and warns.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void operator delete(void* p) noexcept {
   std::free(p);
 }
@@ -79,21 +83,19 @@ bool pump_until(LiveSource& live, viewer::Scene& scene, const viewer::ViewerSett
   return done();
 }
 
-void render_golden(const std::string& name, viewer::Scene& scene, viewer::ViewerSettings settings,
-                   int w, int h, const viewer::ConnectionView& connection = {}) {
+// Renders the golden in process, checks it against its baseline and what it means (each
+// joint on its colour); returns the render for more checks (the table's text).
+mocap::test::InProcessRender render_golden(const std::string& name, viewer::Scene& scene,
+                                           viewer::ViewerSettings settings, int w, int h,
+                                           const viewer::ConnectionView& connection = {}) {
+  auto r = mocap::test::render_in_process(scene, settings, w, h, connection);
   std::string error;
-  auto backend = viewer::make_offscreen_backend(w, h, error);
-  REQUIRE_MESSAGE(backend, error);
-  settings.deterministic = true;
-  viewer::Viewer view(*backend, settings);
-  REQUIRE_MESSAGE(view.init(error), error);
-  for (int i = 0; i < 3; ++i) view.frame(scene, connection, 1.0f / 60.0f);
-  std::vector<unsigned char> rgba;
-  glm::ivec2 size;
-  view.read_pixels(rgba, size);
   const auto png = mocap::test::output_dir() / (name + ".png");
-  REQUIRE_MESSAGE(viewer::write_png(png, rgba, size, error), error);
+  REQUIRE_MESSAGE(viewer::write_png(png, r.image.rgba, {r.image.width, r.image.height}, error),
+                  error);
   mocap::test::check_golden(name, png);
+  mocap::test::check_joint_colours(r, scene, r.image);
+  return r;
 }
 
 // Rotation value indices of a bone in the demo layout (displacement: 6 values a bone,
@@ -168,7 +170,18 @@ TEST_CASE("a jumping sensor is red in the 3D view and its row in the bone table 
   scene.selected_avatar = 1;  // the panels show the selected avatar
   viewer::ViewerSettings settings;
   settings.panels.bones = settings.panels.settings = true;
-  render_golden("live_jump_bone_table", scene, settings, 1280, 720);
+  const auto r = render_golden("live_jump_bone_table", scene, settings, 1280, 720);
+
+  // The table's text is the demo file's frame 79 (as assets/demo.bvh writes it), with the
+  // jump added; in metres the positions are a hundredth.
+  mocap::test::BvhText file =
+      mocap::test::read_bvh_text(mocap::test::source_dir() / "assets" / "demo.bvh");
+  REQUIRE(file.rows.size() > 79);
+  file.rows[79][rotation_value(jumping, 1)] += 90.0f;
+  mocap::test::check_table_matches_file(r.text_lines, file, 79, false, 20, "RightForeArm");
+  settings.units = viewer::Units::Metres;
+  const auto m = mocap::test::render_in_process(scene, settings, 1280, 720);
+  mocap::test::check_table_matches_file(m.text_lines, file, 79, true, 20, "RightForeArm");
 }
 
 TEST_CASE("connect, disconnect and reconnect through the panel's requests") {

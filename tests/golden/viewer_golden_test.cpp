@@ -9,12 +9,15 @@
 #include <sstream>
 #include <string>
 
+#include "golden_semantics.h"
 #include "image_compare.h"
+#include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
 
 namespace {
 
 using mocap::test::Image;
+namespace viewer = mocap::viewer;
 using mocap::test::output_dir;
 using mocap::test::shared_data_dir;
 
@@ -81,11 +84,27 @@ SideCounts count_sides(const Image& img) {
   return c;
 }
 
+// The binary's T-pose screenshot rendered again in this process with the same settings: the
+// two images must agree (so the in-process camera is the binary's), and every joint's
+// projection must land on its colour in the binary's image.
+void check_tpose_meaning(const Image& shot, viewer::ViewerSettings settings) {
+  viewer::Scene scene;
+  scene.avatars.emplace_back();
+  scene.avatars[0].set_skeleton(mocap::neuron_skeleton({}));
+  const auto twin = mocap::test::render_in_process(scene, settings, shot.width, shot.height);
+  const mocap::test::GoldenTolerance tolerance;
+  CHECK_MESSAGE(mocap::test::passes(
+                    mocap::test::compare_images(shot, twin.image, tolerance.channel), tolerance),
+                "the in-process twin renders another image than the binary");
+  mocap::test::check_joint_colours(twin, scene, shot);
+}
+
 }  // namespace
 
 TEST_CASE("T-pose from the front: upright, facing the camera, left side on the image's right") {
   const Image img = golden("tpose_front", "--size 640x360");
   REQUIRE(!img.empty());
+  check_tpose_meaning(img, {});
   const SideCounts c = count_sides(img);
   MESSAGE("left-colour pixels: " << c.left_in_left_half << " | " << c.left_in_right_half
                                  << ", right-colour pixels: " << c.right_in_left_half << " | "
@@ -118,6 +137,10 @@ TEST_CASE("left-hand close-up with sensor IDs") {
   const Image img =
       golden("left_hand_sensors", "--size 640x360 --camera left-hand --overlay sensor");
   REQUIRE(!img.empty());
+  viewer::ViewerSettings settings;
+  settings.camera = viewer::CameraPreset::LeftHand;
+  settings.overlay = viewer::OverlayMode::Sensor;
+  check_tpose_meaning(img, settings);
   const SideCounts c = count_sides(img);
   CHECK(c.left_in_left_half + c.left_in_right_half > 5000);  // the hand fills the view
   CHECK(c.right_in_left_half + c.right_in_right_half == 0);  // nothing of the right side

@@ -54,14 +54,14 @@ DEFECTS = {
           "ji.sensor_id = bones[b].sensor_id ? bones[b].sensor_id + 1 : 0;")]),
     "table-units-wrong": (
         "the bone table's positions are divided by 100 in cm and shown raw in m",
-        [("viewer/panels.cpp",
-          "exact(metres ? v / 100.0f : v, buf)",
-          "exact(metres ? v : v / 100.0f, buf)")]),
+        [("viewer/bone_table.cpp",
+          "exact(shape.metres ? v / 100.0f : v, buf)",
+          "exact(shape.metres ? v : v / 100.0f, buf)")]),
     "units-m-shown-for-cm": (
         "the bone table shows metres when centimetres are asked (--units m for cm)",
-        [("viewer/panels.cpp",
-          "const bool metres = settings_.units == Units::Metres;",
-          "const bool metres = true;")]),
+        [("viewer/bone_table.cpp",
+          "shape_of(av, ctx.settings.units == Units::Metres)",
+          "shape_of(av, true)")]),
     "finger-2-degrees": (
         "LeftHandIndex2 bends 2 degrees more about Z than its values say",
         [("stream/model/pose.cpp",
