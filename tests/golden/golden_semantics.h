@@ -64,6 +64,7 @@ inline std::vector<std::string> drawn_text_lines() {
   struct Placed {
     float x, y;
     char c;
+    bool at_edge;  // the next glyph would not fit before the clip rectangle's right edge
   };
   std::vector<Placed> glyphs;
   for (int l = 0; l < data->CmdListsCount; ++l) {
@@ -81,10 +82,14 @@ inline std::vector<std::string> drawn_text_lines() {
         if (it == glyph_at_uv.end() || it->uv != uv || br.uv.x != it->u1 || br.uv.y != it->v1)
           continue;
         i += 5;
-        // A glyph the clip rectangle cuts is unreadable: '?' (a cut cell reads as no number).
+        // A glyph the clip rectangle cuts is unreadable: '?'. So is the end of a word at the
+        // clip edge (ImGui drops the glyphs beyond it): '?' after it. A cut cell then reads
+        // as no number.
         const ImVec4& c = cmd.ClipRect;
         const bool cut = tl.pos.x < c.x || tl.pos.y < c.y || br.pos.x > c.z || br.pos.y > c.w;
-        glyphs.push_back({tl.pos.x - it->x0, tl.pos.y - it->y0, cut ? '?' : it->c});
+        const float advance = font->FallbackAdvanceX > 0 ? font->FallbackAdvanceX : 7.0f;
+        glyphs.push_back({tl.pos.x - it->x0, tl.pos.y - it->y0, cut ? '?' : it->c,
+                          tl.pos.x - it->x0 + advance > c.z});
       }
     }
   }
@@ -102,6 +107,7 @@ inline std::vector<std::string> drawn_text_lines() {
       lines.back() += ' ';
     }
     lines.back() += g.c;
+    if (g.at_edge) lines.back() += '?';
     last_x = g.x;
   }
   return lines;
@@ -188,11 +194,11 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
   CHECK(missed <= allowed_hidden);
 }
 
-// The values of the bone-table line of `joint`: the numbers after its name, short name,
-// sensor and (live) health words, "-" (a channel it lacks) left out; as many as the
-// table's width shows. nullopt: no such line drawn.
-inline std::optional<std::vector<float>> table_values(const std::vector<std::string>& lines,
-                                                      const std::string& joint) {
+// The value words of the bone-table line of `joint`: the words after its name, short name,
+// sensor and (live) health, "-" (a channel it lacks) left out, up to the first that is no
+// number; as many as the table's width shows. nullopt: no such line drawn.
+inline std::optional<std::vector<std::string>> table_values(const std::vector<std::string>& lines,
+                                                            const std::string& joint) {
   for (const std::string& line : lines) {
     std::vector<std::string> words;
     for (std::size_t at = 0; at < line.size();) {
@@ -204,23 +210,32 @@ inline std::optional<std::vector<float>> table_values(const std::vector<std::str
     if (name == words.end() || name == words.begin() || words.end() - name < 3) continue;
     auto w = name + 3;  // past the short name and the sensor
     if (w != words.end() && (*w == "ok" || *w == "JUMP" || *w == "FROZEN")) ++w;
-    std::vector<float> values;
+    std::vector<std::string> values;
     for (; w != words.end(); ++w) {
       if (*w == "-") continue;
       float v = 0;
       const auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), v);
       if (ec != std::errc() || end != w->data() + w->size()) break;
-      values.push_back(v);
+      values.push_back(*w);
     }
     return values;
   }
   return std::nullopt;
 }
 
+// The shortest text that reads back as `v` (what a lossless table shows).
+inline std::string shortest_text(float v) {
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, ec == std::errc() ? end : buf);
+}
+
 // The bone table (as drawn) holds, for every joint row it shows, the file's values of
-// `frame`: rotation channels in the file's order, then X/Y/Z position (/100 in metres),
-// as far as the panel's width shows them.
-// At least `min_rows` rows must be found, `must_show` among them.
+// `frame` (strtof of the file's text, /100 for positions in metres) as their shortest
+// text: rotation channels in the file's order, then X/Y/Z position. A row may be cut at the
+// panel's edge: every value shown must match, the last one shown at least as a prefix (its
+// end may be clipped), and at least the first rotation must show. At least `min_rows`
+// rows must be found, `must_show` among them.
 inline void check_table_matches_file(const std::vector<std::string>& lines, const BvhText& file,
                                      std::size_t frame, bool metres, std::size_t min_rows,
                                      const std::string& must_show) {
@@ -229,15 +244,15 @@ inline void check_table_matches_file(const std::vector<std::string>& lines, cons
   bool shown = false;
   for (std::size_t j = 0; j < file.joints.size(); ++j) {
     const auto& names = file.channel_names[j];
-    std::vector<float> want;
-    float pos[3] = {0, 0, 0};
+    std::vector<std::string> want;
+    std::string pos[3];
     bool any_pos = false;
     for (std::size_t k = 0; k < names.size(); ++k) {
       const float v = file.rows[frame][first + k];
       if (names[k].find("rotation") != std::string::npos) {
-        want.push_back(v);
+        want.push_back(shortest_text(v));
       } else {
-        pos[names[k][0] - 'X'] = metres ? v / 100.0f : v;
+        pos[names[k][0] - 'X'] = shortest_text(metres ? v / 100.0f : v);
         any_pos = true;
       }
     }
@@ -248,11 +263,12 @@ inline void check_table_matches_file(const std::vector<std::string>& lines, cons
     ++rows_found;
     shown |= file.joints[j] == must_show;
     INFO("joint " << file.joints[j]);
-    // The table may be cut at the panel's right edge: at least the rotations show.
+    REQUIRE(!got->empty());
     REQUIRE(got->size() <= want.size());
-    REQUIRE(got->size() >= std::min<std::size_t>(want.size(), 3));
-    for (std::size_t k = 0; k < got->size(); ++k)
-      CHECK((*got)[k] == doctest::Approx(want[k]).epsilon(1e-6));
+    for (std::size_t k = 0; k + 1 < got->size(); ++k) CHECK((*got)[k] == want[k]);
+    const std::string& last = got->back();
+    CHECK_MESSAGE(want[got->size() - 1].rfind(last, 0) == 0,
+                  "shown " << last << ", the file says " << want[got->size() - 1]);
   }
   CHECK(rows_found >= min_rows);
   CHECK_MESSAGE(shown, must_show << "'s row is not drawn");

@@ -170,17 +170,20 @@ TEST_CASE("a jumping sensor is red in the 3D view and its row in the bone table 
   scene.selected_avatar = 1;  // the panels show the selected avatar
   viewer::ViewerSettings settings;
   settings.panels.bones = settings.panels.settings = true;
-  const auto r = render_golden("live_jump_bone_table", scene, settings, 1280, 720);
+  render_golden("live_jump_bone_table", scene, settings, 1280, 720);
 
   // The table's text is the demo file's frame 79 (as assets/demo.bvh writes it), with the
-  // jump added; in metres the positions are a hundredth.
+  // jump added; in metres the positions are a hundredth. (The bone table alone at 1920 px,
+  // its widest, so that its value columns show.)
   mocap::test::BvhText file =
       mocap::test::read_bvh_text(mocap::test::source_dir() / "assets" / "demo.bvh");
   REQUIRE(file.rows.size() > 79);
   file.rows[79][rotation_value(jumping, 1)] += 90.0f;
-  mocap::test::check_table_matches_file(r.text_lines, file, 79, false, 20, "RightForeArm");
+  settings.panels.settings = false;
+  const auto cm = mocap::test::render_in_process(scene, settings, 1920, 1080);
+  mocap::test::check_table_matches_file(cm.text_lines, file, 79, false, 20, "RightForeArm");
   settings.units = viewer::Units::Metres;
-  const auto m = mocap::test::render_in_process(scene, settings, 1280, 720);
+  const auto m = mocap::test::render_in_process(scene, settings, 1920, 1080);
   mocap::test::check_table_matches_file(m.text_lines, file, 79, true, 20, "RightForeArm");
 }
 
