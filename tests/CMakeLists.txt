@@ -16,8 +16,12 @@ target_compile_definitions(mocap_test_support INTERFACE
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 if(MOCAP_BUILD_TESTS)
-  find_package(doctest REQUIRED)  # here, so its module path reaches include(doctest)
-  include(doctest)
+  if(MOCAP_DOCTEST_MODULE)  # a cross build: doctest::doctest is made in third_party/
+    include(${MOCAP_DOCTEST_MODULE})
+  else()
+    find_package(doctest REQUIRED)  # here, so its module path reaches include(doctest)
+    include(doctest)
+  endif()
   # One doctest program per folder; every .cpp in it is a test file.
   function(mocap_test_suite name folder label)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -33,7 +37,7 @@ if(MOCAP_BUILD_TESTS)
       endif()
     endforeach()
     add_executable(${name} ${sources} doctest_main.cpp)
-    target_link_libraries(${name} PRIVATE mocap_stream mocap_app_settings mocap_test_support doctest::doctest
+    target_link_libraries(${name} PRIVATE mocap_stream mocap_app_options mocap_test_support doctest::doctest
                                           mocap_warnings ${ARGN})
     doctest_discover_tests(${name} TEST_PREFIX "${label}: " ADD_LABELS 0
       PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:"
@@ -42,7 +46,9 @@ if(MOCAP_BUILD_TESTS)
 
   mocap_test_suite(mocap_unit_tests unit unit mocap_assets)
   mocap_test_suite(mocap_net_tests net net)
-  mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
+  if(NOT WIN32)  # the soak reads /proc (VmRSS); the Wine stage runs unit and net
+    mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
+  endif()
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_thread_tests threads threads mocap_app)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
@@ -62,22 +68,41 @@ if(MOCAP_BUILD_TESTS)
   set(good ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
   set(bad ${CMAKE_CURRENT_SOURCE_DIR}/corpus/bad_bvh/root-name-missing.bvh)
   set(viewer $<TARGET_FILE:mocap-viewer>)
+  set(run "")  # a cross-built mocap-viewer.exe runs through the emulator (Wine)
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    set(run "\"${CMAKE_CROSSCOMPILING_EMULATOR}\" ")
+  endif()
   set(out ${CMAKE_CURRENT_BINARY_DIR}/output)
-  add_test(NAME "cli: --info" COMMAND sh -c "\"$0\" --info \"$1\"; echo exit=$?" ${viewer} ${good})
+  add_test(NAME "cli: --info" COMMAND sh -c "${run}\"$0\" --info \"$1\"; echo exit=$?" ${viewer} ${good})
   set_tests_properties("cli: --info" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "joints: 59\nend sites: 13\nframes: 2\nframe time: 0.008\nframe rate: 125\nduration: 0.016\nvalues per frame: 180\nrotation orders: YXZ\nskeleton: Neuron \\(Axis Neuron\\), no displacement, no reference\ndetected layout: 180 values: no displacement, no reference\nexit=0")
-  add_test(NAME "cli: --info on a bad file" COMMAND sh -c "\"$0\" --info \"$1\" 2>&1; echo exit=$?" ${viewer} ${bad})
+  add_test(NAME "cli: --info on a bad file" COMMAND sh -c "${run}\"$0\" --info \"$1\" 2>&1; echo exit=$?" ${viewer} ${bad})
   set_tests_properties("cli: --info on a bad file" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "root-name-missing.bvh:2:5: expected a joint name after ROOT\nexit=1")
-  add_test(NAME "cli: --export-positions" COMMAND sh -c "\"$0\" --export-positions \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-40 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-positions.csv)
+  add_test(NAME "cli: --export-positions" COMMAND sh -c "${run}\"$0\" --export-positions \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-40 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-positions.csv)
   set_tests_properties("cli: --export-positions" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-positions.csv\nframe,time,Hips.x,Hips.y,Hips.z,RightUpL\n3\n")
-  add_test(NAME "cli: --export-angles" COMMAND sh -c "\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
+  add_test(NAME "cli: --export-angles" COMMAND sh -c "${run}\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
   set_tests_properties("cli: --export-angles" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-angles.csv\nframe,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips\n3\n")
 
-  # Benchmarks: one program each, named bench_<file>.
-  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  # The whole command line against what it was before the options table: every --help line,
+  # and each case's exit code and first error line (tests/cli/cases.txt). Linux programs only.
+  if(NOT CMAKE_CROSSCOMPILING)
+    add_test(NAME "cli: every --help line kept" COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_help.sh ${viewer})
+    add_test(NAME "cli: exit codes and errors of every option"
+      COMMAND sh -c "sh \"$0\" \"$1\" \"$2\" \"$3\" > \"$3.txt\" && diff -u \"$4\" \"$3.txt\""
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_contract.sh ${viewer} ${good} ${out}/cli-contract
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli/expected.txt)
+    set_tests_properties("cli: every --help line kept" "cli: exit codes and errors of every option"
+      PROPERTIES LABELS unit)
+  endif()
+
+  # Benchmarks: one program each, named bench_<file> (Linux only: they read /proc).
+  set(bench_sources "")
+  if(NOT WIN32)
+    file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  endif()
   foreach(src ${bench_sources})
     get_filename_component(stem ${src} NAME_WE)
     if(stem MATCHES "^render" AND NOT MOCAP_BUILD_VIEWER)
