@@ -28,17 +28,17 @@ export MOCAP_STALL_SECONDS=3 MOCAP_FLOOD_SECONDS=2
 
 build_and_test() {  # build_and_test LOG: builds the targets, runs the suite; failures to LOG
   local log=$1
-  if ! nice cmake --build "$scratch/build" --target "${targets[@]}" -j "$jobs" >"$log.build" 2>&1; then
+  if ! nice cmake --build "$scratch/build/release" --target "${targets[@]}" -j "$jobs" >"$log.build" 2>&1; then
     echo "BUILD FAILED" >"$log"
     return
   fi
-  (cd "$scratch/build" && nice ctest -E '^soak' -j "$jobs" --timeout 600 >"$log.ctest" 2>&1)
+  (cd "$scratch/build/release" && nice ctest -E '^soak' -j "$jobs" --timeout 600 >"$log.ctest" 2>&1)
   sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (\(Failed\|Subprocess aborted\|Timeout\|SEGFAULT\|Exception\|Child aborted\|Not Run\))$/\1/p' \
     "$log.ctest" >"$log"
 }
 
 git -C "$scratch" checkout -q -- .
-cmake -S "$scratch" -B "$scratch/build" -DCMAKE_BUILD_TYPE=Release \
+cmake -S "$scratch" -B "$scratch/build/release" -DCMAKE_BUILD_TYPE=Release \
   "-DMOCAP_SHARED_DATA=$shared" >"$scratch/configure.log" 2>&1 || { cat "$scratch/configure.log"; exit 1; }
 out=$scratch/results
 mkdir -p "$out"
