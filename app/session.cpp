@@ -38,7 +38,7 @@ int find_bone(const viewer::Avatar& av, const std::string& text) {
 // the last real endpoint from settings.ini and connects to it (`restore`).
 std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, bool restore,
                                              std::string& error) {
-  if (!o.demo && o.connect.empty() && !o.screenshot.empty()) return nullptr;
+  if (!o.demo && o.connect.empty() && o.renders_to_file()) return nullptr;
   LiveOptions options;
   if (o.connect.empty() && !o.demo) {  // the Connection panel's saved fields
     options.config.host = o.host;
@@ -93,7 +93,7 @@ int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& se
       return 1;
     }
     install_clip(scene_, playback_, std::move(clip), o.file);
-    if (!apply_start_options(playback_, o, o.screenshot.empty(), error)) {
+    if (!apply_start_options(playback_, o, !o.renders_to_file(), error)) {
       std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
       return 2;
     }

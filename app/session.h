@@ -48,6 +48,7 @@ class Session {
   viewer::Scene& scene() { return scene_; }
   viewer::ConnectionView& connection() { return connection_; }
   LiveSource* live() { return live_.get(); }
+  PlaybackSource& playback() { return playback_; }  // --video, --contact-sheet
 
  private:
   void finish_background_load(viewer::ViewerSettings& settings);

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/process_setup.h"
+#include "app/command_docs.h"
 #include "app/viewer_options.h"
 
 using mocap::app::ViewerOptions;
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
   cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   mocap::app::add_command_line(cli, o);
+  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::viewer_command_doc(cli))) return 0;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   if (o.info) return mocap::app::run_info(o);
   if (!o.export_positions.empty()) return mocap::app::run_export_positions(o);
   if (!o.export_angles.empty()) return mocap::app::run_export_angles(o);
-  if (o.headless && o.screenshot.empty() && (!o.connect.empty() || o.demo))
+  if (o.headless && !o.renders_to_file() && (!o.connect.empty() || o.demo))
     return mocap::app::run_headless_record(o);
   return mocap::app::run_viewer(o);
 }

@@ -86,6 +86,17 @@ namespace mocap::app {
         "skeleton names of the live stream")                                                   \
   FIELD(select, std::string, "", "--select", "", "", "selected bone, by name or stream index") \
   BOUND(units, units, "--units", "units", "choices:cm|m", "display units: cm|m")               \
+  /* Clips and contact sheets (app/frame_export.h). */                                         \
+  FIELD(video, std::string, "", "--video", "", "",                                             \
+        "render every frame of FILE (or --range) to OUT.mp4 (H.264), OUT.gif or OUT.webm "     \
+        "(VP9) and exit; with --connect/--demo and --duration S, the live view")               \
+  FIELD(fps, double, 0.0, "--fps", "", "range:1..240",                                         \
+        "--video: frames per second (default: the take's or stream's rate)")                   \
+  FIELD(contact_sheet, std::string, "", "--contact-sheet", "", "",                             \
+        "render frames of FILE in a grid with frame numbers and times to OUT.png, exit")       \
+  FIELD(every, int, 0, "--every", "", "positive", "--contact-sheet: a tile every N frames")    \
+  FIELD(count, int, 0, "--count", "", "range:1..400;excludes:--every",                         \
+        "--contact-sheet: K tiles evenly spaced (default 12)")                                 \
   /* File playback. */                                                                         \
   FIELD(speed, double, 1.0, "--speed", "playback_speed", "range:0.1..4",                       \
         "playback speed, 0.1 .. 4 (default 1)")                                                \
@@ -133,6 +144,10 @@ struct ViewerOptions {
   std::vector<std::string> given;
   bool was_given(std::string_view name) const {
     return std::find(given.begin(), given.end(), name) != given.end();
+  }
+  // Renders to a file and exits: a screenshot, a clip or a contact sheet.
+  bool renders_to_file() const {
+    return !screenshot.empty() || !video.empty() || !contact_sheet.empty();
   }
 };
 
