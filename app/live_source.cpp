@@ -49,20 +49,14 @@ LiveScene::LiveScene(const SensorHealthOptions& health) : health_options_(health
 bool LiveScene::apply(const Frame& frame, viewer::Scene& scene, NeuronVariant variant,
                       EulerOrder order) {
   const std::size_t index = frame.avatar_index;
-  if (index >= kMaxAvatars) {
-    ++ignored_;
-    return false;
-  }
+  if (index >= kMaxAvatars) return false;
   Slot& slot = slots_[index];
   if (!slot.built || slot.value_count != frame.value_count || slot.variant != variant ||
       slot.order != order) {
     // A new avatar, layout, rotation order or name set: the BVH header this stream stands
     // for. The only allocating step, and it happens only on such a change.
     const auto layout = layout_for_value_count(frame.value_count, variant, order);
-    if (!layout) {
-      ++ignored_;
-      return false;
-    }
+    if (!layout) return false;
     if (scene.avatars.size() <= index) scene.avatars.resize(index + 1);
     viewer::Avatar& av = scene.avatars[index];
     av.set_skeleton(neuron_skeleton(*layout));

@@ -42,8 +42,6 @@ class LiveScene {
   // Forgets every avatar's health history and layout (after a reconnect): the next frame
   // rebuilds.
   void reset();
-  std::uint64_t ignored_frames() const { return ignored_; }
-  const SensorHealthOptions& health_options() const { return health_options_; }
 
  private:
   struct Slot {
@@ -56,7 +54,6 @@ class LiveScene {
   };
   std::array<Slot, kMaxAvatars> slots_{};
   SensorHealthOptions health_options_;
-  std::uint64_t ignored_ = 0;
 };
 
 struct LiveOptions {
@@ -94,7 +91,6 @@ class LiveSource {
                        viewer::ConnectionView& view, double settle_s, double timeout_s);
 
   StreamClient& client() { return *client_; }
-  const LiveScene& live_scene() const { return live_scene_; }
   const ClientConfig& config() const { return config_; }
   StreamServer* demo_server() { return demo_.get(); }
 

@@ -13,6 +13,12 @@ target_compile_definitions(mocap_test_support INTERFACE
   MOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOCAP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+# support/: the one counting operator new (an OBJECT library, so linking it always replaces
+# the global one) for the programs that check a path allocates nothing; proc_status.h (VmRSS,
+# VmHWM) is header-only.
+add_library(mocap_test_counting_new OBJECT support/counting_new.cpp)
+target_include_directories(mocap_test_counting_new PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mocap_test_counting_new PRIVATE mocap_warnings)
 
 if(MOCAP_BUILD_TESTS)
   find_package(doctest REQUIRED)  # here, so its module path reaches include(doctest)
@@ -47,6 +53,7 @@ if(MOCAP_BUILD_TESTS)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)
+      target_link_libraries(mocap_golden_tests PRIVATE mocap_test_counting_new)
     endif()
     # Key taps shorter than a frame, at 10 fps, in the real window under Xvfb (xdotool).
     add_test(NAME "golden: window: every short key tap counts at 10 fps"
@@ -95,6 +102,9 @@ if(MOCAP_BUILD_TESTS)
     target_link_libraries(bench_${stem} PRIVATE mocap_stream mocap_test_support mocap_warnings)
     if(stem MATCHES "^render")
       target_link_libraries(bench_${stem} PRIVATE mocap_viewer)
+    endif()
+    if(stem MATCHES "^(frame_decoder|render_frame|stream_cpu|workflow_per_frame)$")
+      target_link_libraries(bench_${stem} PRIVATE mocap_test_counting_new)
     endif()
   endforeach()
 endif()

@@ -51,14 +51,6 @@ void OrbitCamera::zoom(float wheel_steps) {
   distance = std::clamp(distance * std::pow(0.88f, wheel_steps), 2.0f, 50000.0f);
 }
 
-void OrbitCamera::frame_sphere(const glm::vec3& centre, float radius, float aspect) {
-  target = centre;
-  const float half_fov_y = glm::radians(fov_y_deg) * 0.5f;
-  const float half_fov_x = std::atan(std::tan(half_fov_y) * std::max(aspect, 1e-3f));
-  const float half = std::min(half_fov_x, half_fov_y);
-  distance = std::clamp(std::max(radius, 1.0f) / std::sin(half), 2.0f, 50000.0f);
-}
-
 void OrbitCamera::frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin) {
   target = (lo + hi) * 0.5f;
   const glm::vec3 half = (hi - lo) * 0.5f;

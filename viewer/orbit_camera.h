@@ -28,8 +28,6 @@ class OrbitCamera {
   void rotate(float dx_px, float dy_px);
   void pan(float dx_px, float dy_px, float viewport_height);
   void zoom(float wheel_steps);
-  // Places the target at `centre` and backs off until a sphere of `radius` fills the view.
-  void frame_sphere(const glm::vec3& centre, float radius, float aspect);
   // Keeps the angles; places the target at the box centre and backs off until the box, as
   // seen from this direction, fits the view with `margin` (1.1 = 10 % spare) around it.
   void frame_box(const glm::vec3& lo, const glm::vec3& hi, float aspect, float margin);

@@ -30,20 +30,6 @@ std::optional<float> ray_sphere(const Ray& ray, const glm::vec3& centre, float r
   return t;
 }
 
-std::optional<float> ray_capsule(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
-                                 float radius) {
-  // Closest approach between the ray and the segment, then a sphere test at that point:
-  // exact enough for picking and much simpler than the full capsule quadric.
-  const glm::vec3 d = b - a;
-  const glm::vec3 r = ray.origin - a;
-  const float dd = glm::dot(d, d), dr = glm::dot(d, ray.direction), rd = glm::dot(r, d),
-              rr = glm::dot(r, ray.direction);
-  const float denom = dd - dr * dr;
-  const float s = std::clamp(denom > 1e-8f ? (rd - rr * dr) / denom : 0.0f, 0.0f, 1.0f);
-  const glm::vec3 closest = a + d * s;
-  return ray_sphere(ray, closest, radius);
-}
-
 float bone_profile(float s) {
   // Matches bone_mesh_data() in scene_renderer.cpp: 0.45 at the joint, 1 at 14 %, 0.32 at the end.
   s = std::clamp(s, 0.0f, 1.0f);

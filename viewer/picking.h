@@ -16,11 +16,10 @@ struct Ray {
 
 // The ray through `pixel` (origin top-left, in the same units as `viewport`).
 Ray screen_ray(const glm::mat4& view_proj, glm::vec2 pixel, glm::vec2 viewport);
-// Distance along the ray to a sphere / capsule, or nullopt on a miss.
+// Distance along the ray to a sphere, or nullopt on a miss.
 std::optional<float> ray_sphere(const Ray& ray, const glm::vec3& centre, float radius);
-std::optional<float> ray_capsule(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
-                                 float radius);
-// The same against a drawn bone: its radius follows the bone mesh's taper along a -> b.
+// The same against a drawn bone: a capsule whose radius follows the bone mesh's taper
+// along a -> b.
 std::optional<float> ray_bone(const Ray& ray, const glm::vec3& a, const glm::vec3& b, float radius);
 // The bone mesh's radius profile (fraction of the bone radius) at `s` in 0..1 along it.
 float bone_profile(float s);

@@ -48,18 +48,11 @@ void SensorHealth::reset() {
   time_next_ = 0;
 }
 
-bool SensorHealth::feed(std::span<const float> values, double now) {
-  if (values.size() != layout_.value_count() || !std::isfinite(now)) return false;
-  Axis axes[3];
-  axes_of(layout_.order, axes);
-
-  if (have_previous_ && now < previous_time_) {
-    reset();  // the clock went backward: start over rather than misjudge
-  }
+double SensorHealth::frame_interval(double now, bool& judge_jumps) {
   // Frames often arrive in bursts (TCP, Nagle, Wi-Fi): the mean interval of the last
   // frames stands in for a near-zero one; a real gap (a pause) counts as it is.
   double dt = 0.0;
-  bool judge_jumps = false;
+  judge_jumps = false;
   if (have_previous_) {
     const std::size_t known = std::min(time_count_, kTimes);
     const double oldest = times_[(time_next_ + kTimes - known) % kTimes];
@@ -70,33 +63,33 @@ bool SensorHealth::feed(std::span<const float> values, double now) {
   times_[time_next_] = now;
   time_next_ = (time_next_ + 1) % kTimes;
   ++time_count_;
+  return dt;
+}
 
-  for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    Bone& bone = bones_[b];
-    const float* a = values.data() + rotation_value_[b];
-    const glm::quat q =
-        axis_quaternion(axes[0], a[0]) * axis_quaternion(axes[1], a[1]) * axis_quaternion(axes[2], a[2]);
-    if (!have_previous_) {
+void SensorHealth::track(Bone& bone, const float* a, const glm::quat& q, double now, double dt,
+                         bool judge_jumps) const {
+  if (!have_previous_) {
+    bone.reference = {a[0], a[1], a[2]};
+    bone.last_change = now;
+    bone.since = now;
+  } else {
+    bool changed = false;
+    for (int k = 0; k < 3; ++k)
+      changed = changed || std::abs(a[k] - bone.reference[k]) > options_.freeze_epsilon_deg;
+    if (changed) {
       bone.reference = {a[0], a[1], a[2]};
       bone.last_change = now;
-      bone.since = now;
-    } else {
-      bool changed = false;
-      for (int k = 0; k < 3; ++k)
-        changed = changed || std::abs(a[k] - bone.reference[k]) > options_.freeze_epsilon_deg;
-      if (changed) {
-        bone.reference = {a[0], a[1], a[2]};
-        bone.last_change = now;
-        bone.ever_changed = true;
-      }
-      // The angle of the relative rotation, whichever way round the quaternions are.
-      const float d = std::min(1.0f, std::abs(glm::dot(bone.previous, q)));
-      bone.speed = static_cast<float>(glm::degrees(2.0f * std::acos(d)) / dt);
-      if (judge_jumps && bone.speed > options_.jump_deg_per_second) bone.last_jump = now;
+      bone.ever_changed = true;
     }
-    bone.previous = q;
+    // The angle of the relative rotation, whichever way round the quaternions are.
+    const float d = std::min(1.0f, std::abs(glm::dot(bone.previous, q)));
+    bone.speed = static_cast<float>(glm::degrees(2.0f * std::acos(d)) / dt);
+    if (judge_jumps && bone.speed > options_.jump_deg_per_second) bone.last_jump = now;
   }
+  bone.previous = q;
+}
 
+void SensorHealth::judge(double now) {
   // Which sensor bones moved within the freeze window ("the rest of the body moves").
   int moving = 0, sensors = 0;
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
@@ -127,6 +120,22 @@ bool SensorHealth::feed(std::span<const float> values, double now) {
     }
     if (next != BoneHealth::Ok) flagged_[flagged_count_++] = b;
   }
+}
+
+bool SensorHealth::feed(std::span<const float> values, double now) {
+  if (values.size() != layout_.value_count() || !std::isfinite(now)) return false;
+  Axis axes[3];
+  axes_of(layout_.order, axes);
+  if (have_previous_ && now < previous_time_) {
+    reset();  // the clock went backward: start over rather than misjudge
+  }
+  bool judge_jumps = false;
+  const double dt = frame_interval(now, judge_jumps);
+  for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
+    const float* a = values.data() + rotation_value_[b];
+    track(bones_[b], a, compose_euler<glm::quat>(axes, a), now, dt, judge_jumps);
+  }
+  judge(now);
   have_previous_ = true;
   previous_time_ = now;
   return true;

@@ -70,6 +70,12 @@ class SensorHealth {
     double last_jump = -1e300;
     float speed = 0.0f;
   };
+  // feed()'s steps: the frame interval (and whether jumps can be judged yet), one bone's
+  // change and angular speed, then every bone's state from the whole body's motion.
+  double frame_interval(double now, bool& judge_jumps);
+  void track(Bone& bone, const float* angles, const glm::quat& q, double now, double dt,
+             bool judge_jumps) const;
+  void judge(double now);
 
   StreamLayout layout_;
   SensorHealthOptions options_;

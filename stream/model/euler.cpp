@@ -73,9 +73,10 @@ glm::quat axis_quaternion(Axis axis, float degrees) {
 }
 
 glm::mat3 euler_to_matrix(EulerOrder order, float a0, float a1, float a2) {
-  Axis ax[3];
-  axes_of(order, ax);
-  return axis_rotation(ax[0], a0) * axis_rotation(ax[1], a1) * axis_rotation(ax[2], a2);
+  Axis axes[3];
+  axes_of(order, axes);
+  const float degrees[3] = {a0, a1, a2};
+  return compose_euler<glm::mat3>(axes, degrees);
 }
 
 }  // namespace mocap

@@ -28,6 +28,30 @@ std::optional<EulerOrder> order_of(Axis a, Axis b, Axis c);
 glm::mat3 axis_rotation(Axis axis, float degrees);
 // The same rotation as a quaternion.
 glm::quat axis_quaternion(Axis axis, float degrees);
+
+// The one Euler composition: rotations about axes in listed (channel) order compose
+// intrinsically, R = R(first) * R(second) * ...; FK (a matrix), interpolation and sensor
+// health (quaternions) and euler_to_matrix all compose through it, so they cannot drift
+// apart. `Rotation` is glm::mat3 or glm::quat.
+template <class Rotation>
+struct EulerComposition;
+template <>
+struct EulerComposition<glm::mat3> {
+  glm::mat3 rotation = glm::mat3(1.0f);
+  void then(Axis axis, float degrees) { rotation = rotation * axis_rotation(axis, degrees); }
+};
+template <>
+struct EulerComposition<glm::quat> {
+  glm::quat rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  void then(Axis axis, float degrees) { rotation = rotation * axis_quaternion(axis, degrees); }
+};
+// Three angles about `axes` (an order's axes_of), in channel order.
+template <class Rotation>
+Rotation compose_euler(const Axis axes[3], const float degrees[3]) {
+  EulerComposition<Rotation> r;
+  for (int k = 0; k < 3; ++k) r.then(axes[k], degrees[k]);
+  return r.rotation;
+}
 // R = R(a0) * R(a1) * R(a2) for angles given in channel order.
 glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);
 

@@ -16,15 +16,6 @@ std::optional<InterpolationMode> parse_interpolation_mode(std::string_view text)
   return std::nullopt;
 }
 
-glm::quat joint_rotation(const Joint& joint, std::span<const float> values) {
-  glm::quat q(1.0f, 0.0f, 0.0f, 0.0f);
-  for (std::size_t k = 0; k < joint.channels.size(); ++k) {
-    const Channel c = joint.channels[k];
-    if (is_rotation(c)) q = q * axis_quaternion(axis_of(c), values[joint.first_value + k]);
-  }
-  return q;
-}
-
 void interpolate_frame(const Skeleton& skeleton, std::span<const float> a, std::span<const float> b,
                        float t, InterpolationMode mode, std::span<float> out) {
   const std::size_t n = skeleton.values_per_frame;

@@ -17,10 +17,6 @@ enum class InterpolationMode : unsigned char { Nearest, Linear };
 std::string_view to_string(InterpolationMode mode);  // "nearest" / "linear"
 std::optional<InterpolationMode> parse_interpolation_mode(std::string_view text);
 
-// A joint's local rotation from its rotation channels (listed order, intrinsic); identity
-// for a joint without rotation channels. Any number of rotation channels is accepted.
-glm::quat joint_rotation(const Joint& joint, std::span<const float> frame_values);
-
 // Writes into `out` (skeleton.values_per_frame values) the frame at fraction t in [0, 1]
 // between frames `a` and `b`. Nearest: a for t < 0.5, else b. Linear: positions are lerped;
 // a joint with three distinct rotation channels has its rotation slerped (shortest arc) and

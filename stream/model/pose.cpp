@@ -3,7 +3,9 @@
 
 namespace mocap {
 
-Pose::Pose(const Skeleton& skeleton) { resize(skeleton); }
+Pose::Pose(const Skeleton& skeleton) {
+  resize(skeleton);
+}
 
 void Pose::resize(const Skeleton& skeleton) {
   joint_global.assign(skeleton.joints.size(), glm::mat4(1.0f));
@@ -12,19 +14,19 @@ void Pose::resize(const Skeleton& skeleton) {
 
 glm::mat4 local_transform(const Joint& joint, std::span<const float> values) {
   glm::vec3 t = joint.offset;
-  glm::mat3 r(1.0f);
+  EulerComposition<glm::mat3> r;
   if (!values.empty()) {
     for (std::size_t k = 0; k < joint.channels.size(); ++k) {
       const Channel c = joint.channels[k];
       const float v = values[joint.first_value + k];
       if (is_rotation(c)) {
-        r = r * axis_rotation(axis_of(c), v);
+        r.then(axis_of(c), v);
       } else {
         t[static_cast<int>(axis_of(c))] = v;  // a position channel replaces that OFFSET axis
       }
     }
   }
-  glm::mat4 m(r);
+  glm::mat4 m(r.rotation);
   m[3] = glm::vec4(t, 1.0f);
   return m;
 }
@@ -33,13 +35,14 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
     const glm::mat4 local = local_transform(joint, values);
-    pose.joint_global[j] =
-        joint.parent < 0 ? local : pose.joint_global[static_cast<std::size_t>(joint.parent)] * local;
+    pose.joint_global[j] = joint.parent < 0
+                               ? local
+                               : pose.joint_global[static_cast<std::size_t>(joint.parent)] * local;
   }
   for (std::size_t e = 0; e < skeleton.end_sites.size(); ++e) {
     const EndSite& site = skeleton.end_sites[e];
-    pose.end_site_position[e] =
-        glm::vec3(pose.joint_global[static_cast<std::size_t>(site.parent)] * glm::vec4(site.offset, 1.0f));
+    pose.end_site_position[e] = glm::vec3(pose.joint_global[static_cast<std::size_t>(site.parent)] *
+                                          glm::vec4(site.offset, 1.0f));
   }
 }
 

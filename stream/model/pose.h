@@ -24,6 +24,18 @@ struct Pose {
 // its OFFSET otherwise, and R composes its rotation channels intrinsically in listed order.
 glm::mat4 local_transform(const Joint& joint, std::span<const float> frame_values);
 
+// A joint's local rotation from its rotation channels (listed order, intrinsic, through
+// EulerComposition); identity for a joint without rotation channels. Any number of rotation
+// channels is accepted. `Rotation` is glm::quat (interpolation) or glm::mat3.
+template <class Rotation = glm::quat>
+Rotation joint_rotation(const Joint& joint, std::span<const float> frame_values) {
+  EulerComposition<Rotation> r;
+  for (std::size_t k = 0; k < joint.channels.size(); ++k)
+    if (is_rotation(joint.channels[k]))
+      r.then(axis_of(joint.channels[k]), frame_values[joint.first_value + k]);
+  return r.rotation;
+}
+
 // Fills `pose` (which must be sized for `skeleton`). `values` may be empty: the rest pose.
 void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose& pose);
 

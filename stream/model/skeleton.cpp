@@ -76,16 +76,4 @@ std::vector<EulerOrder> Skeleton::rotation_orders() const {
   return out;
 }
 
-Skeleton Skeleton::with_rotation_order(EulerOrder order) const {
-  Skeleton s = *this;
-  Axis axes[3];
-  axes_of(order, axes);
-  for (Joint& j : s.joints) {
-    int k = 0;
-    for (Channel& c : j.channels)
-      if (is_rotation(c) && k < 3) c = static_cast<Channel>(3 + static_cast<int>(axes[k++]));
-  }
-  return s;
-}
-
 }  // namespace mocap

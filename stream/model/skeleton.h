@@ -50,8 +50,6 @@ struct Skeleton {
   std::optional<EulerOrder> rotation_order(std::size_t joint) const;
   // Every distinct rotation order used, in first-use order.
   std::vector<EulerOrder> rotation_orders() const;
-  // A copy where every joint's rotation channels are re-labelled in `order` (positions kept).
-  Skeleton with_rotation_order(EulerOrder order) const;
 };
 
 struct Clip {

@@ -28,19 +28,11 @@
 #include "stream/bvh/bvh_writer.h"
 #include "stream/bvh/motion_line.h"
 #include "stream/model/neuron_skeleton.h"
+#include "support/proc_status.h"
 
 using namespace mocap;
 
 namespace {
-
-long status_kb(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::strlen(key);
-  while (std::getline(in, line))
-    if (line.compare(0, n, key) == 0) return std::strtol(line.c_str() + n, nullptr, 10);
-  return -1;
-}
 
 // A deterministic motion: positions around their offsets, rotations in +-180 degrees, with
 // 2 to 6 decimals (real exports use 2 or 6).
@@ -133,9 +125,9 @@ double best_seconds(int runs, F&& f) {
 }
 
 int measure_child(const char* path) {
-  const long before = status_kb("VmHWM:");
+  const long before = mocap::test::proc_status_kb("VmHWM:");
   const Clip clip = read_bvh_file(path);
-  const long after = status_kb("VmHWM:");
+  const long after = mocap::test::proc_status_kb("VmHWM:");
   std::printf("%ld %zu\n", after - before, clip.values.size() * sizeof(float));
   return 0;
 }

@@ -13,29 +13,11 @@
 
 #include "stream/net/frame_decoder.h"
 #include "stream/net/frame_encoder.h"
+#include "support/allocation_counter.h"
 
-// Every operator new in this program is counted: feeding the decoder must allocate nothing.
-static std::size_t g_allocations = 0;
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
+// Every operator new in this program is counted (tests/support/counting_new.cpp): feeding
+// the decoder must allocate nothing.
+using mocap::test::allocations;
 
 namespace {
 
@@ -215,7 +197,7 @@ int main() {
   const auto& damaged = damaged_bytes;
   mocap::FrameDecoder decoder;
   CountingSink sink;
-  const std::size_t allocations_before = g_allocations;
+  const std::uint64_t allocations_before = allocations();
   for (const std::vector<std::uint8_t>* bytes : {&text, &binary, &damaged})
     for (std::size_t at = 0; at < bytes->size(); at += 1448)
       decoder.feed({bytes->data() + at, std::min<std::size_t>(1448, bytes->size() - at)}, sink);
@@ -223,8 +205,9 @@ int main() {
   std::printf("allocations while decoding %.0f MB (%llu frames, %llu errors): %zu (program: %zu)\n",
               (text.size() + binary.size() + damaged.size()) / 1e6,
               static_cast<unsigned long long>(sink.frames),
-              static_cast<unsigned long long>(sink.errors), g_allocations - allocations_before,
-              g_allocations);
+              static_cast<unsigned long long>(sink.errors),
+              static_cast<std::size_t>(allocations() - allocations_before),
+              static_cast<std::size_t>(allocations()));
   std::printf("(checksums %.3f %.3f %llu)\n", c1, c2, static_cast<unsigned long long>(c3));
   return 0;
 }

@@ -23,23 +23,13 @@
 
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
+#include "support/allocation_counter.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
 
-// Counts every operator new in the process, to check that a steady-state frame allocates
-// nothing (ImGui and Mesa use malloc directly and are not counted).
-static std::atomic<std::uint64_t> g_allocations{0};
-[[gnu::noinline]] void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void operator delete(void* p) noexcept {
-  std::free(p);
-}
-[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+// Every operator new in the process is counted (tests/support/counting_new.cpp), to check
+// that a steady-state frame allocates nothing (ImGui and Mesa use malloc directly and are
+// not counted).
 
 namespace {
 
@@ -155,14 +145,14 @@ int main(int argc, char** argv) {
     allocations = 0;
     for (int i = 0; i < frames; ++i) {
       const std::size_t f = static_cast<std::size_t>(i) % clip.frame_count;
-      const std::uint64_t before = g_allocations.load(std::memory_order_relaxed);
+      const std::uint64_t before = mocap::test::allocations();
       const auto t0 = Clock::now();
       avatar.set_values(clip.frame(f));  // FK
       scene.frame_index = f;
       const auto t1 = Clock::now();
       view.frame(scene, connection, 1.0f / 60.0f);
       const auto t2 = Clock::now();
-      if (record_allocations) allocations += g_allocations.load(std::memory_order_relaxed) - before;
+      if (record_allocations) allocations += mocap::test::allocations() - before;
       const auto& t = view.timings();
       frame_ms.push_back(ms(t0, t2));
       fk_ms.push_back(ms(t0, t1));

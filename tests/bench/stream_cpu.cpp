@@ -17,25 +17,9 @@
 
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
+#include "support/allocation_counter.h"
 
 using namespace mocap;
-
-namespace {
-thread_local bool t_counted = false;
-std::atomic<std::uint64_t> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (t_counted) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace {
 
@@ -52,7 +36,7 @@ class ThreadProbe final : public FrameSink {
   void on_frame(const Frame&) override {
     if (!ready_.load(std::memory_order_relaxed)) {
       pthread_getcpuclockid(pthread_self(), &clock_);
-      t_counted = true;
+      mocap::test::count_this_thread(true);
       ready_.store(true, std::memory_order_release);
     }
     frames_.fetch_add(1, std::memory_order_relaxed);
@@ -111,7 +95,7 @@ int main(int argc, char** argv) {
   while (!probe.ready()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // warm up (recorder opens, ...)
 
-  const std::uint64_t allocs0 = g_allocations.load();
+  const std::uint64_t allocs0 = mocap::test::counted_allocations();
   const std::uint64_t frames0 = probe.frames();
   const double cpu0 = thread_cpu_s(probe.clock());
   const auto wall0 = std::chrono::steady_clock::now();
@@ -120,7 +104,7 @@ int main(int argc, char** argv) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const std::uint64_t frames = probe.frames() - frames0;
-  const std::uint64_t allocs = g_allocations.load() - allocs0;
+  const std::uint64_t allocs = mocap::test::counted_allocations() - allocs0;
   const ClientStatus status = client.status();
 
   // Baseline: an io_context thread that only runs a 10 Hz timer, as the client's status

@@ -9,39 +9,25 @@
 #include <vector>
 
 #include "stream/analysis/angle_history.h"
+#include "stream/analysis/sensor_health.h"
+#include "stream/analysis/trail.h"
 #include "stream/model/demo_clip.h"
 #include "stream/model/interpolation.h"
 #include "stream/model/playback_clock.h"
 #include "stream/model/pose.h"
-#include "stream/analysis/sensor_health.h"
-#include "stream/analysis/trail.h"
-
-namespace {
-std::size_t g_allocations = 0;
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.h"
 
 namespace {
 template <class F>
 void measure(const char* name, std::size_t iterations, double baseline_ns, F&& f,
              double* out_ns = nullptr) {
   for (std::size_t i = 0; i < 100; ++i) f(i);  // warm up, reach steady state
-  const std::size_t before = g_allocations;
+  const std::uint64_t before = mocap::test::allocations();
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < iterations; ++i) f(i);
   const auto t1 = std::chrono::steady_clock::now();
   const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / iterations;
-  const std::size_t allocations = g_allocations - before;
+  const auto allocations = static_cast<std::size_t>(mocap::test::allocations() - before);
   if (baseline_ns > 0)
     std::printf("%-34s %10.0f ns/call  %5.2fx FK   allocations: %zu\n", name, ns, ns / baseline_ns,
                 allocations);

@@ -9,9 +9,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <filesystem>
 #include <functional>
+#include <new>
 #include <span>
 #include <thread>
 #include <vector>
@@ -21,6 +21,7 @@
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
+#include "support/allocation_counter.h"
 #include "test_support.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
@@ -30,23 +31,8 @@ using mocap::app::LiveOptions;
 using mocap::app::LiveScene;
 using mocap::app::LiveSource;
 
-// Counts operator new on threads that ask for it (the test's render loop), to check that
-// the live path allocates nothing per frame in steady state.
-namespace {
-thread_local bool t_count_allocations = false;
-thread_local std::size_t t_allocations = 0;
-}  // namespace
-void* operator new(std::size_t n) {
-  if (t_count_allocations) ++t_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+// The test's render loop counts its own operator new calls (tests/support/counting_new.cpp),
+// to check that the live path allocates nothing per frame in steady state.
 
 namespace {
 
@@ -401,8 +387,8 @@ TEST_CASE("steady state: taking live frames into the scene and the panel allocat
   REQUIRE(live.wait_for_frames(scene, settings, view, 1.0, 6.0));
   int applied = 0;
   std::uint64_t snapshots = 0, last_snapshot = live.client().status().snapshot;
-  t_allocations = 0;
-  t_count_allocations = true;
+  const std::uint64_t allocations_before = mocap::test::counted_allocations();
+  mocap::test::count_this_thread(true);
   for (int i = 0; i < 150; ++i) {
     applied += live.update(scene, settings, view);
     const std::uint64_t s = live.client().status().snapshot;
@@ -410,10 +396,10 @@ TEST_CASE("steady state: taking live frames into the scene and the panel allocat
     last_snapshot = s;
     std::this_thread::sleep_for(std::chrono::milliseconds(4));
   }
-  t_count_allocations = false;
+  mocap::test::count_this_thread(false);
   MESSAGE("frames applied " << applied << ", status snapshots " << snapshots << ", allocations "
-                            << t_allocations);
+                            << mocap::test::counted_allocations() - allocations_before);
   CHECK(applied > 40);
   CHECK(snapshots > 3);
-  CHECK(t_allocations == 0);
+  CHECK(mocap::test::counted_allocations() - allocations_before == 0);
 }

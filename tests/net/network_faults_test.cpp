@@ -18,9 +18,11 @@
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/pose.h"
 #include "stream/net/stream_server.h"
+#include "support/proc_status.h"
 #include "test_support.h"
 
 using namespace mocap;
+using mocap::test::vm_rss_kb;
 using namespace mocap::test;
 
 namespace {
@@ -31,14 +33,6 @@ double env_seconds(const char* name, double fallback) {
   const char* v = std::getenv(name);
   const double s = v && *v ? std::strtod(v, nullptr) : 0.0;
   return s > 0 ? s : fallback;
-}
-
-long vm_rss_kb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  return -1;
 }
 
 std::filesystem::path out_path(const std::string& name) {

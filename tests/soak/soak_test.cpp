@@ -22,19 +22,13 @@
 #include "stream/model/pose.h"
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
+#include "support/proc_status.h"
 #include "test_support.h"
 
 using namespace mocap;
+using mocap::test::vm_rss_kb;
 
 namespace {
-
-long vm_rss_kb() {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
-  return -1;
-}
 
 double env_seconds(const char* name, double fallback) {
   const char* v = std::getenv(name);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "stream/bvh/bvh_reader.h"
+#include "support/proc_status.h"
 #include "test_support.h"
 
 using namespace mocap;
@@ -37,15 +38,6 @@ constexpr double kSlowdown = 1.0;
 constexpr long kMemoryScale = 1;
 constexpr long kMemoryAllowanceKb = 0;
 #endif
-
-long status_kb(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::size_t n = std::strlen(key);
-  while (std::getline(in, line))
-    if (line.compare(0, n, key) == 0) return std::strtol(line.c_str() + n, nullptr, 10);
-  return -1;
-}
 
 // CPU time, not wall time: the machine is shared, and a bound must not fail because other
 // processes ran (a real hang is caught by the wall-clock kill in read_in_child).
@@ -79,7 +71,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
   if (pid == 0) {
     ::close(fds[0]);
     ChildReport r{};
-    const long before = status_kb("VmHWM:");
+    const long before = mocap::test::proc_status_kb("VmHWM:");
     const double t0 = process_cpu_seconds();
     try {
       read_bvh_file(path);
@@ -92,7 +84,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
       std::snprintf(r.what, sizeof r.what, "%s", e.what());
     }
     r.seconds = process_cpu_seconds() - t0;
-    r.peak_growth_kb = status_kb("VmHWM:") - before;
+    r.peak_growth_kb = mocap::test::proc_status_kb("VmHWM:") - before;
     const ssize_t written = ::write(fds[1], &r, sizeof r);
     ::_exit(written == static_cast<ssize_t>(sizeof r) ? 0 : 1);
   }

@@ -1,0 +1,236 @@
+// The values of the options table as text (app/viewer_options.h): one word table per enum
+// (its only string <-> enum mapping), parse_value/format_value per type, and the codecs of
+// the CUSTOM rows. Included by viewer_options.cpp only.
+#pragma once
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/viewer_options.h"
+
+namespace mocap::app::option_values {
+
+inline std::string_view trim(std::string_view s) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+  while (!s.empty() && space(s.front())) s.remove_prefix(1);
+  while (!s.empty() && space(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+inline std::vector<std::string> split(std::string_view text, char separator) {
+  std::vector<std::string> out;
+  for (std::size_t pos = 0; pos <= text.size();) {
+    const std::size_t end = std::min(text.find(separator, pos), text.size());
+    out.emplace_back(text.substr(pos, end - pos));
+    pos = end + 1;
+  }
+  return out;
+}
+
+inline std::string join(const std::vector<std::string>& items, std::string_view separator) {
+  std::string out;
+  for (const std::string& item : items) {
+    if (!out.empty()) out += separator;
+    out += item;
+  }
+  return out;
+}
+
+inline bool iequal(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+template <class N>
+inline bool parse_number(std::string_view text, N& out) {
+  N value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return false;
+  if constexpr (std::is_floating_point_v<N>)
+    if (!std::isfinite(value)) return false;
+  out = value;
+  return true;
+}
+
+inline std::string format_double(double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, v);
+  return std::string(text, r.ptr);
+}
+
+// --- One word table per enum: the only string <-> enum mapping of each. ---
+template <class E>
+struct Word {
+  E value;
+  std::string_view word;
+};
+constexpr Word<NeuronVariant> kVariantWords[] = {{NeuronVariant::AxisNeuron, "axis-neuron"},
+                                                 {NeuronVariant::AxisStudio, "axis-studio"}};
+constexpr Word<viewer::OverlayMode> kOverlayWords[] = {{viewer::OverlayMode::Sensor, "sensor"},
+                                                       {viewer::OverlayMode::Id, "id"},
+                                                       {viewer::OverlayMode::Name, "name"},
+                                                       {viewer::OverlayMode::None, "none"}};
+constexpr Word<viewer::Units> kUnitWords[] = {{viewer::Units::Centimetres, "cm"},
+                                              {viewer::Units::Metres, "m"}};
+constexpr Word<viewer::CameraPreset> kCameraWords[] = {
+    {viewer::CameraPreset::Front, "front"},
+    {viewer::CameraPreset::Side, "side"},
+    {viewer::CameraPreset::Top, "top"},
+    {viewer::CameraPreset::LeftHand, "left-hand"},
+    {viewer::CameraPreset::RightHand, "right-hand"}};
+
+inline std::span<const Word<NeuronVariant>> words(NeuronVariant) {
+  return kVariantWords;
+}
+inline std::span<const Word<viewer::OverlayMode>> words(viewer::OverlayMode) {
+  return kOverlayWords;
+}
+inline std::span<const Word<viewer::Units>> words(viewer::Units) {
+  return kUnitWords;
+}
+
+// --- Values as text. The domain was checked before parse_value is called. ---
+inline bool parse_value(std::string_view t, bool& v) {
+  if (t != "true" && t != "false") return false;
+  v = t == "true";
+  return true;
+}
+inline bool parse_value(std::string_view t, int& v) {
+  return parse_number(t, v);
+}
+inline bool parse_value(std::string_view t, double& v) {
+  return parse_number(t, v);
+}
+inline bool parse_value(std::string_view t, std::string& v) {
+  v = std::string(t);
+  return true;
+}
+inline bool parse_value(std::string_view t, std::vector<std::string>& v) {
+  v = split(t, ',');
+  return true;
+}
+inline bool parse_value(std::string_view t, EulerOrder& v) {
+  const auto order = parse_euler_order(t);
+  if (order) v = *order;
+  return order.has_value();
+}
+inline bool parse_value(std::string_view t, Transport& v) {  // stream_client.h's words
+  for (const Transport candidate : {Transport::Tcp, Transport::Udp})
+    if (to_string(candidate) == t) {
+      v = candidate;
+      return true;
+    }
+  return false;
+}
+inline bool parse_value(std::string_view t, InterpolationMode& v) {
+  const auto mode = parse_interpolation_mode(t);
+  if (mode) v = *mode;
+  return mode.has_value();
+}
+template <class E>
+inline bool parse_value(std::string_view t, E& v) requires std::is_enum_v<E> {
+  for (const auto& w : words(E{}))
+    if (w.word == t) {
+      v = w.value;
+      return true;
+    }
+  return false;
+}
+
+inline std::string format_value(bool v) {
+  return v ? "true" : "false";
+}
+inline std::string format_value(int v) {
+  return std::to_string(v);
+}
+inline std::string format_value(double v) {
+  return format_double(v);
+}
+inline std::string format_value(const std::string& v) {
+  return v;
+}
+inline std::string format_value(const std::vector<std::string>& v) {
+  return join(v, ",");
+}
+inline std::string format_value(EulerOrder v) {
+  return std::string(to_string(v));
+}
+inline std::string format_value(InterpolationMode v) {
+  return std::string(to_string(v));
+}
+inline std::string format_value(Transport v) {
+  return std::string(to_string(v));
+}
+template <class E>
+inline std::string format_value(E v) requires std::is_enum_v<E> {
+  for (const auto& w : words(E{}))
+    if (w.value == v) return std::string(w.word);
+  return {};
+}
+
+// --- CUSTOM rows: one word for several members. ---
+struct AvatarsCodec {  // --avatars side-by-side|in-place
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    o.view.avatars_side_by_side = t != "in-place";
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    return o.view.avatars_side_by_side ? "side-by-side" : "in-place";
+  }
+};
+struct SizeCodec {  // --size WxH
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    const std::string text(t);
+    int w = 0, h = 0;
+    if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w <= 0 || h <= 0 || w > 16384 ||
+        h > 16384)
+      return false;
+    o.width = w;
+    o.height = h;
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    return std::to_string(o.width) + "x" + std::to_string(o.height);
+  }
+};
+struct CameraCodec {  // --camera: a preset, or follow (the front preset following the hips)
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    o.view.follow_hips = t == "follow";
+    o.view.camera = viewer::CameraPreset::Front;
+    for (const auto& w : kCameraWords)
+      if (w.word == t) o.view.camera = w.value;
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    if (o.view.follow_hips) return "follow";
+    for (const auto& w : kCameraWords)
+      if (w.value == o.view.camera) return std::string(w.word);
+    return "front";
+  }
+};
+struct OverlayPartsCodec {  // --overlay-parts all|body|hands: the two label checkboxes
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    o.view.overlay_body = t != "hands";
+    o.view.overlay_hands = t != "body";
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    const viewer::ViewerSettings& v = o.view;
+    return v.overlay_body && !v.overlay_hands   ? "body"
+           : !v.overlay_body && v.overlay_hands ? "hands"
+                                                : "all";
+  }
+};
+using avatars_codec = AvatarsCodec;
+using size_codec = SizeCodec;
+using camera_codec = CameraCodec;
+using overlay_parts_codec = OverlayPartsCodec;
+
+}  // namespace mocap::app::option_values
