@@ -9,6 +9,7 @@
 #include <exception>
 #include <thread>
 
+#include "app/process_setup.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
 
@@ -99,9 +100,11 @@ int serve(mocap::Clip clip, const mocap::ServerOptions& o, const std::string& fo
 }  // namespace
 
 int main(int argc, char** argv) {
+  mocap::app::prepare_process();
   SimCommandLine c;
   c.server.port = 7001;
   CLI::App cli{"mocap-stream-sim: serve a .bvh clip as a Perception Neuron (Axis Neuron) stream"};
+  cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   add_options(cli, c);
   try {
     cli.parse(argc, argv);

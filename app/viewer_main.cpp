@@ -2,13 +2,16 @@
 // app/viewer_options.h) and dispatches to one command.
 #include <CLI/CLI.hpp>
 
+#include "app/process_setup.h"
 #include "app/viewer_options.h"
 
 using mocap::app::ViewerOptions;
 
 int main(int argc, char** argv) {
+  mocap::app::prepare_process();
   ViewerOptions o;
   CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
+  cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   mocap::app::add_command_line(cli, o);
   try {
     cli.parse(argc, argv);
