@@ -104,6 +104,8 @@ namespace mocap::app {
         "draw a fading trail behind JOINT (name or stream index)")                             \
   FIELD(trail_seconds, double, 2.0, "--trail-seconds", "", "range:0.05..60",                   \
         "trail length in seconds (default 2)")                                                 \
+  BOUND(curves_seconds, curves_seconds, "--curves-seconds", "", "range:1..10",                \
+        "live curves: how far back the plot reaches, 1 .. 10 s (default 10)")                  \
   /* Settings file (window mode only; screenshots never read it). */                           \
   FIELD(config, std::string, "", "--config", "", "", "settings file to read and save")         \
   FIELD(no_config, bool, false, "--no-config", "", "excludes:--config",                        \

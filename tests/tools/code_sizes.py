@@ -38,7 +38,8 @@ def strip(text):
             out.append(" " * (j + 1 - i)); i = j + 1
         else:
             out.append(c); i += 1
-    return "".join(out)
+    # Preprocessor lines (#if __has_include(...)) are not function heads.
+    return re.sub(r"(?m)^[ \t]*#.*$", lambda m: " " * len(m.group(0)), "".join(out))
 
 
 def functions(path):
