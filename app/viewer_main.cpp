@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
   cli.add_option("--frame", o.frame, "frame to show or start playback at");
   cli.add_option("--camera", o.camera, "front|side|top|left-hand|right-hand|follow")
       ->check(CLI::IsMember({"front", "side", "top", "left-hand", "right-hand", "follow"}));
+  cli.add_option("--camera-facing", o.camera_facing,
+                 "front/side/top and the hand close-ups turn with the actor's facing (actor, "
+                 "the default) or stay fixed in the world (world)")
+      ->check(CLI::IsMember({"actor", "world"}));
   cli.add_option("--overlay", o.overlay, "labels over the joints: sensor|id|name|none")
       ->check(CLI::IsMember({"sensor", "id", "name", "none"}));
   cli.add_option("--overlay-parts", o.overlay_parts, "which labels: all|body|hands")

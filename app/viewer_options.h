@@ -18,24 +18,25 @@ struct ViewerOptions {
   std::string export_angles;     // --export-angles OUT.csv FILE: the angle table, every frame
 
   // Live.
-  std::string connect;        // --connect HOST:PORT ("" = not live; default 127.0.0.1:7001)
-  bool udp = false;           // --udp: receive UDP datagrams on PORT instead of TCP
-  bool demo = false;          // --demo: in-process emulator with the demo clip
-  std::string record;         // --record OUT.bvh
-  double duration = 0.0;      // --duration S (headless live runs)
-  int demo_avatars = 1;       // --demo-avatars N: the demo sender streams N avatars
+  std::string connect;    // --connect HOST:PORT ("" = not live; default 127.0.0.1:7001)
+  bool udp = false;       // --udp: receive UDP datagrams on PORT instead of TCP
+  bool demo = false;      // --demo: in-process emulator with the demo clip
+  std::string record;     // --record OUT.bvh
+  double duration = 0.0;  // --duration S (headless live runs)
+  int demo_avatars = 1;   // --demo-avatars N: the demo sender streams N avatars
   std::string avatars = "side-by-side";  // --avatars side-by-side|in-place (several avatars)
   double health_frozen_s = 1.0;          // --health-frozen-s S: no change this long = frozen sensor
   double health_jump_dps = 1500.0;       // --health-jump-dps D: faster than this = jump
 
   // Rendering and view.
-  bool headless = false;              // --headless: OSMesa, no window
-  std::string screenshot;             // --screenshot OUT.png
-  int width = 1280, height = 720;     // --size WxH
-  int frame = 0;                      // --frame N (file playback start frame)
-  std::string camera = "front";       // --camera front|side|top|left-hand|right-hand|follow
-  std::string overlay = "none";       // --overlay sensor|id|name|none
-  std::string overlay_parts = "all";  // --overlay-parts all|body|hands
+  bool headless = false;                // --headless: OSMesa, no window
+  std::string screenshot;               // --screenshot OUT.png
+  int width = 1280, height = 720;       // --size WxH
+  int frame = 0;                        // --frame N (file playback start frame)
+  std::string camera = "front";         // --camera front|side|top|left-hand|right-hand|follow
+  std::string camera_facing = "actor";  // --camera-facing actor|world
+  std::string overlay = "none";         // --overlay sensor|id|name|none
+  std::string overlay_parts = "all";    // --overlay-parts all|body|hands
   std::string panels = "";    // --panels LIST: comma list of connection,settings,bones,status,...
   std::string order = "YXZ";  // --order: rotation order applied to the live stream
   std::string variant = "axis-neuron";  // --variant axis-neuron|axis-studio

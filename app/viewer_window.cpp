@@ -55,6 +55,7 @@ bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, st
              : o.camera == "right-hand" ? CameraPreset::RightHand
                                         : CameraPreset::Front;
   s.follow_hips = o.camera == "follow";
+  s.camera_world = o.camera_facing == "world";
   // Default panels: none in a screenshot (a clean image); in a window, see below.
   const bool screenshot = !o.screenshot.empty();
   // In a window narrower than 1600 px the bone table would leave the 3D view too little

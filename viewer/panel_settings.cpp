@@ -25,22 +25,6 @@ const char* overlay_name(OverlayMode m) {
   return "?";
 }
 
-const char* camera_name(CameraPreset p) {
-  switch (p) {
-    case CameraPreset::Front:
-      return "front";
-    case CameraPreset::Side:
-      return "side";
-    case CameraPreset::Top:
-      return "top";
-    case CameraPreset::LeftHand:
-      return "left hand";
-    case CameraPreset::RightHand:
-      return "right hand";
-  }
-  return "?";
-}
-
 }  // namespace
 
 void SettingsPanel::draw(PanelContext& ctx) {
@@ -127,7 +111,11 @@ void SettingsPanel::draw_camera_settings(PanelContext& ctx) {
     if (ImGui::SmallButton(labels[i])) ctx.camera.apply_preset(presets[i], scene);
   }
   ImGui::SetCursorPosX(110);
-  ImGui::Checkbox("follow hips", &ctx.settings.follow_hips);
+  // The presets follow the actor's facing unless fixed in the world.
+  if (ImGui::Checkbox("fixed in the world", &ctx.settings.camera_world))
+    ctx.camera.apply_preset(ctx.settings.camera, scene);
+  ImGui::SetCursorPosX(110);
+  ImGui::Checkbox("follow hips (free)", &ctx.settings.follow_hips);
   ImGui::SameLine();
   if (ImGui::SmallButton("frame (F)")) ctx.camera.frame_all(scene);
 }
@@ -184,10 +172,10 @@ void StatusLine::draw(PanelContext& ctx) {
                   scene.playing ? "playing" : "paused");
     }
     ImGui::SameLine();
-    ImGui::Text("| %s | camera %s%s | labels %s | %zu avatar%s, %zu joints", timing,
-                camera_name(ctx.settings.camera), ctx.settings.follow_hips ? " (follow)" : "",
-                overlay_name(ctx.settings.overlay), scene.avatars.size(),
-                scene.avatars.size() == 1 ? "" : "s", joints);
+    const std::string_view camera = ctx.camera.mode_name();
+    ImGui::Text("| %s | camera %.*s | labels %s | %zu avatar%s, %zu joints", timing,
+                static_cast<int>(camera.size()), camera.data(), overlay_name(ctx.settings.overlay),
+                scene.avatars.size(), scene.avatars.size() == 1 ? "" : "s", joints);
     if (scene.selected_joint >= 0 && !scene.avatars.empty()) {
       const Avatar& av = scene.avatars[static_cast<std::size_t>(
           std::clamp(scene.selected_avatar, 0, static_cast<int>(scene.avatars.size()) - 1))];

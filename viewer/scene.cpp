@@ -98,6 +98,7 @@ std::vector<JointInfo> describe_joints(const Skeleton& skeleton,
 
 void Avatar::set_skeleton(Skeleton s) {
   skeleton = std::move(s);
+  ++skeleton_version;
   neuron = recognize_neuron(skeleton);
   joints = describe_joints(skeleton, neuron);
   pose.resize(skeleton);

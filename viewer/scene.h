@@ -58,6 +58,7 @@ struct Avatar {
   bool health_checked = false;
   // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
   float scale = 170.0f;                   // largest extent of the rest pose (data units)
+  std::uint32_t skeleton_version = 0;     // bumped by set_skeleton (the camera frames anew)
   std::vector<float> joint_radius;        // sphere radius of every joint
   float bone_radius(float length) const;  // radius of a bone this long (floor and cap)
 

@@ -161,9 +161,8 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   for (std::string dropped; backend_.take_dropped_path(dropped);) requests_.open_path = dropped;
 
   layout_.update(backend_.display_size(), settings_.panels);
-  rig_.apply_pending(scene);
   handle_input(scene);
-  rig_.update_follow(scene);
+  rig_.update(scene, delta_seconds);
   avatars_.build(scene);
   const auto t_scene = Clock::now();
 

@@ -55,6 +55,7 @@ class Viewer {
 
   ViewerSettings& settings() { return settings_; }
   OrbitCamera& camera() { return rig_.camera(); }
+  CameraRig& camera_rig() { return rig_; }
   const FrameTimings& timings() const { return timings_; }
   const SceneRenderer& renderer() const { return avatars_.renderer(); }
   SceneRenderer& renderer() { return avatars_.renderer(); }

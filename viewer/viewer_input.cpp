@@ -15,14 +15,12 @@ namespace mocap::viewer {
 void Viewer::handle_input(Scene& scene) {
   ImGuiIO& io = ImGui::GetIO();
   if (!io.WantCaptureMouse) {
-    const glm::vec4 rect = layout_.view_rect();
-    OrbitCamera& camera = rig_.camera();
     if (io.MouseDown[0] && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) &&
         io.MouseDragMaxDistanceSqr[0] > 9.0f)
-      camera.rotate(io.MouseDelta.x, io.MouseDelta.y);
+      rig_.orbit(io.MouseDelta.x, io.MouseDelta.y);
     if ((io.MouseDown[1] || io.MouseDown[2]) && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
-      camera.pan(io.MouseDelta.x, io.MouseDelta.y, rect.w);
-    if (io.MouseWheel != 0.0f) camera.zoom(io.MouseWheel);
+      rig_.pan(io.MouseDelta.x, io.MouseDelta.y);
+    if (io.MouseWheel != 0.0f) rig_.zoom(io.MouseWheel);
     // A click (press and release without dragging) picks.
     if (io.MouseReleased[0] && io.MouseDragMaxDistanceSqr[0] <= 9.0f) {
       if (auto hit = pick_at({io.MousePos.x, io.MousePos.y}))

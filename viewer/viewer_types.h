@@ -33,6 +33,9 @@ struct ViewerSettings {
   PanelSet panels;
   CameraPreset camera = CameraPreset::Front;
   bool follow_hips = false;
+  // Front, side, top and the hand close-ups: relative to the actor's facing (from the
+  // hips), or fixed in the world (front looks along -Z).
+  bool camera_world = false;
   int msaa_samples = 4;  // multisampling of the 3D view (0: off)
   // Screenshots: fixed frame time and no measured timings, so the image is reproducible.
   bool deterministic = false;

@@ -2,6 +2,7 @@
 // the camera's orientation conventions, joint sides from names, the --panels list.
 #include <glm/geometric.hpp>
 
+#include "offscreen_viewer.h"
 #include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
 #include "viewer/orbit_camera.h"
@@ -12,31 +13,7 @@
 using namespace mocap;
 using namespace mocap::viewer;
 
-namespace {
-
-struct OffscreenViewer {
-  std::unique_ptr<RenderBackend> backend;
-  std::unique_ptr<Viewer> view;
-  Scene scene;
-  ConnectionView connection;
-
-  explicit OffscreenViewer(ViewerSettings settings = {}, int w = 480, int h = 270) {
-    std::string error;
-    backend = make_offscreen_backend(w, h, error);
-    REQUIRE_MESSAGE(backend, error);
-    view = std::make_unique<Viewer>(*backend, settings);
-    REQUIRE_MESSAGE(view->init(error), error);
-    scene.avatars.emplace_back();
-    scene.avatars.back().set_skeleton(neuron_skeleton({}));
-  }
-  void frame() { view->frame(scene, connection, 1.0f / 60.0f); }
-  int joint(const char* name) const { return scene.avatars[0].skeleton.find(name); }
-  glm::vec3 position(const char* name) const {
-    return scene.avatars[0].joint_position(static_cast<std::size_t>(joint(name)));
-  }
-};
-
-}  // namespace
+using mocap::test::OffscreenViewer;
 
 TEST_CASE("picking a joint or a bone in the rendered T-pose selects its joint") {
   OffscreenViewer v;
