@@ -1,5 +1,5 @@
 // mocap-viewer's run_viewer: the interactive window, or --headless --screenshot through
-// OSMesa. Maps settings.ini and the command line onto ViewerSettings, makes the Session
+// OSMesa. Reads settings.ini under the command line (the options table), makes the Session
 // (the scene and its sources) and the Viewer, and runs the flat frame loop: the session
 // updates, the viewer draws, the session applies the viewer's requests; saves the settings
 // when the window closes.
@@ -25,7 +25,6 @@ int run_viewer(const ViewerOptions&) {
 #include <thread>
 
 #include "app/session.h"
-#include "app/session_settings.h"
 #include "app/settings.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
@@ -33,46 +32,20 @@ int run_viewer(const ViewerOptions&) {
 namespace mocap::app {
 namespace {
 
-using viewer::CameraPreset;
-using viewer::OverlayMode;
-
-bool settings_from_options(const ViewerOptions& o, viewer::ViewerSettings& s, std::string& error) {
-  if (auto order = parse_euler_order(o.order)) {
-    s.order = *order;
-  } else {
-    error = "--order " + o.order + ": expected one of XYZ XZY YXZ YZX ZXY ZYX";
-    return false;
-  }
-  s.variant = o.variant == "axis-studio" ? NeuronVariant::AxisStudio : NeuronVariant::AxisNeuron;
-  s.units = o.units == "m" ? viewer::Units::Metres : viewer::Units::Centimetres;
-  s.overlay = o.overlay == "sensor" ? OverlayMode::Sensor
-              : o.overlay == "id"   ? OverlayMode::Id
-              : o.overlay == "name" ? OverlayMode::Name
-                                    : OverlayMode::None;
-  s.overlay_body = o.overlay_parts != "hands";
-  s.overlay_hands = o.overlay_parts != "body";
-  s.camera = o.camera == "side"         ? CameraPreset::Side
-             : o.camera == "top"        ? CameraPreset::Top
-             : o.camera == "left-hand"  ? CameraPreset::LeftHand
-             : o.camera == "right-hand" ? CameraPreset::RightHand
-                                        : CameraPreset::Front;
-  s.follow_hips = o.camera == "follow";
-  s.camera_world = o.camera_facing == "world";
-  // Default panels: none in a screenshot (a clean image); in a window, see below.
-  const bool screenshot = !o.screenshot.empty();
+// The panels a run starts with: --panels (or settings.ini), else none in a screenshot (a
+// clean image); in a window see below.
+bool start_panels(const ViewerOptions& o, viewer::PanelSet& panels, std::string& error) {
   // In a window narrower than 1600 px the bone table would leave the 3D view too little
   // room beside the left column: it starts closed there (B, or View > Bones, opens it).
   const std::string window_panels =
       std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
-  const std::string panels = !o.panels.empty() ? o.panels
-                             : screenshot      ? std::string("none")
-                                               : window_panels;
-  if (!viewer::parse_panels(panels, s.panels, error)) {
+  const std::string list = !o.panels.empty()       ? o.panels
+                           : !o.screenshot.empty() ? std::string("none")
+                                                   : window_panels;
+  if (!viewer::parse_panels(list, panels, error)) {
     error = "--panels: " + error;
     return false;
   }
-  s.deterministic = screenshot;
-  s.avatars_side_by_side = o.avatars != "in-place";
   return true;
 }
 
@@ -152,17 +125,16 @@ int run_viewer(const ViewerOptions& command_line) {
   // settings.ini gives the defaults of a window session; the command line wins where given.
   ViewerOptions o = command_line;
   const std::optional<std::filesystem::path> settings_path = settings_path_for(o);
-  Settings user;
-  if (settings_path) {
-    user = load_session_settings(*settings_path);
-    apply_settings_to_options(user, o);
-  }
-  viewer::ViewerSettings settings;
+  if (settings_path)
+    for (const std::string& w : load_settings(*settings_path, o).warnings)
+      std::fprintf(stderr, "mocap-viewer: %s\n", w.c_str());
+  viewer::ViewerSettings& settings = o.view;
   std::string error;
-  if (!settings_from_options(o, settings, error)) {
+  if (!start_panels(o, settings.panels, error)) {
     std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
     return 2;
   }
+  settings.deterministic = !o.screenshot.empty();
   if (o.headless && o.screenshot.empty()) {
     std::fprintf(stderr,
                  "mocap-viewer: --headless renders offscreen and needs --screenshot OUT.png "
@@ -180,7 +152,7 @@ int run_viewer(const ViewerOptions& command_line) {
                                         ec);
   }
 
-  Session session(settings_path, user);
+  Session session(settings_path, o);
   if (const int rc = session.open_start_scene(o, settings)) return rc;
   std::unique_ptr<viewer::RenderBackend> backend = make_backend(o);
   if (!backend) return 1;
