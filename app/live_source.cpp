@@ -243,12 +243,30 @@ int LiveSource::update(viewer::Scene& scene, const viewer::ViewerSettings& setti
   }
   // Countdowns move every frame, not only at the status rate.
   const std::int64_t now = steady_now_ns();
+  rates_.update(status.avatars, now);
+  if (drives_scene_)  // each avatar's own rate, for its name tag in the 3D view
+    for (std::size_t a = 0; a < scene.avatars.size() && a < kMaxAvatars; ++a)
+      scene.avatars[a].rate_hz = rates_.hz(a);
   view.since_last_frame_s =
       status.last_frame_ns > 0 ? static_cast<double>(now - status.last_frame_ns) * 1e-9 : -1.0;
   view.retry_in_s = status.state == ConnectionState::Retrying && status.retry_at_ns > 0
                         ? std::max(0.0, static_cast<double>(status.retry_at_ns - now) * 1e-9)
                         : -1.0;
   return applied;
+}
+
+void AvatarRates::update(const std::array<AvatarInfo, kMaxAvatars>& avatars, std::int64_t now_ns) {
+  if (since_ns_ != 0 && now_ns - since_ns_ < 500'000'000) return;
+  const double seconds = static_cast<double>(now_ns - since_ns_) * 1e-9;
+  for (std::size_t a = 0; a < avatars.size(); ++a) {
+    const std::uint64_t frames = avatars[a].frames;
+    // A new connection counts from 0 again: no rate until the next sample.
+    hz_[a] = since_ns_ != 0 && frames >= frames_[a]
+                 ? static_cast<double>(frames - frames_[a]) / seconds
+                 : 0.0;
+    frames_[a] = frames;
+  }
+  since_ns_ = now_ns;
 }
 
 void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
@@ -301,8 +319,8 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   for (std::size_t a = 0; a < s.avatars.size(); ++a) {
     const AvatarInfo& info = s.avatars[a];
     if (!info.seen) continue;
-    const int n = std::snprintf(text, sizeof text, "%zu: %s, %llu frames, %u values", a,
-                                info.name[0] ? info.name.data() : "(no name)",
+    const int n = std::snprintf(text, sizeof text, "%zu: %s, %.1f frames/s, %llu frames, %u values",
+                                a, info.name[0] ? info.name.data() : "(no name)", rates_.hz(a),
                                 static_cast<unsigned long long>(info.frames), info.value_count);
     v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
   }

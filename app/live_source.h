@@ -10,9 +10,9 @@
 #include <optional>
 #include <string>
 
+#include "stream/analysis/sensor_health.h"
 #include "stream/model/frame.h"
 #include "stream/model/neuron_skeleton.h"
-#include "stream/analysis/sensor_health.h"
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
 #include "viewer/scene.h"
@@ -57,6 +57,19 @@ class LiveScene {
   std::array<Slot, kMaxAvatars> slots_{};
   SensorHealthOptions health_options_;
   std::uint64_t ignored_ = 0;
+};
+
+// Frames per second of each stream avatar, from the client's per-avatar frame counts
+// sampled every half second (the client's own rate counts every avatar's frames together).
+class AvatarRates {
+ public:
+  void update(const std::array<AvatarInfo, kMaxAvatars>& avatars, std::int64_t now_ns);
+  double hz(std::size_t avatar) const { return avatar < hz_.size() ? hz_[avatar] : 0.0; }
+
+ private:
+  std::array<std::uint64_t, kMaxAvatars> frames_{};
+  std::array<double, kMaxAvatars> hz_{};
+  std::int64_t since_ns_ = 0;
 };
 
 struct LiveOptions {
@@ -106,6 +119,7 @@ class LiveSource {
   std::unique_ptr<StreamClient> client_;
   ClientConfig config_;  // what connect() uses; the panel edits it
   LiveScene live_scene_;
+  AvatarRates rates_;
   bool drives_scene_ = false;
   bool take_over_ = false;  // the next frame replaces whatever the scene showed
   std::size_t scene_avatars_ = 0;

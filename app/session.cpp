@@ -227,7 +227,7 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
   if (req.cancel_load) loader_.cancel();
   if (req.export_csv) export_csv(scene_, playback_, *req.export_csv, scene_.file.message);
   if (req.trail_joint) {
-    scene_.trail.avatar = scene_.selected_avatar;
+    scene_.trail.avatar = scene_.curve_avatar;  // the trail is chosen in the Curves panel
     scene_.trail.joint = *req.trail_joint;
     playback_.prime_trail(scene_);
   }

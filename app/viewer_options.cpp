@@ -213,6 +213,15 @@ struct CameraCodec {  // --camera: a preset, or follow (the front preset followi
     return "front";
   }
 };
+struct CameraFacingCodec {  // --camera-facing actor|world: the presets follow the facing or not
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    o.view.camera_world = t == "world";
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    return o.view.camera_world ? "world" : "actor";
+  }
+};
 struct OverlayPartsCodec {  // --overlay-parts all|body|hands: the two label checkboxes
   static bool parse(ViewerOptions& o, std::string_view t) {
     o.view.overlay_body = t != "hands";
@@ -229,6 +238,7 @@ struct OverlayPartsCodec {  // --overlay-parts all|body|hands: the two label che
 using avatars_codec = AvatarsCodec;
 using size_codec = SizeCodec;
 using camera_codec = CameraCodec;
+using camera_facing_codec = CameraFacingCodec;
 using overlay_parts_codec = OverlayPartsCodec;
 
 // --- The rows. ---

@@ -72,6 +72,9 @@ namespace mocap::app {
   FIELD(frame, int, 0, "--frame", "", "", "frame to show or start playback at")                \
   CUSTOM(camera, camera, "--camera", "", "choices:front|side|top|left-hand|right-hand|follow", \
          "front|side|top|left-hand|right-hand|follow")                                         \
+  CUSTOM(camera_facing, camera_facing, "--camera-facing", "", "choices:actor|world",          \
+         "front/side/top and the hand close-ups turn with the actor's facing (actor, the "     \
+         "default) or stay fixed in the world (world)")                                        \
   BOUND(overlay, overlay, "--overlay", "overlay", "choices:sensor|id|name|none",               \
         "labels over the joints: sensor|id|name|none")                                         \
   CUSTOM(overlay_parts, overlay_parts, "--overlay-parts", "overlay_parts",                     \

@@ -29,6 +29,8 @@ class AvatarLayer {
   // The overlay labels (sensor ID, bone ID, name) in ImGui's background draw list.
   void draw_labels(const Scene& scene, const ViewerSettings& settings, const glm::mat4& view_proj,
                    const ScreenLayout& layout);
+  // With several avatars, a tag above each one's head: its name and, live, its own frame rate.
+  void draw_name_tags(const Scene& scene, const glm::mat4& view_proj, const ScreenLayout& layout);
   // The solid under a display point in the 3D view (the last build's instances).
   std::optional<SolidOwner> pick_at(glm::vec2 p, const glm::mat4& view_proj,
                                     const ScreenLayout& layout) const;

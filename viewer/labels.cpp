@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <glm/common.hpp>
 #include <glm/vec4.hpp>
 
 #include "viewer/avatar_layer.h"
@@ -151,6 +153,42 @@ void AvatarLayer::draw_labels(const Scene& scene, const ViewerSettings& settings
   }
   for (const LabelItem& item : label_items_)
     if (!item.dim) place_label(item, v, draw);
+}
+
+void AvatarLayer::draw_name_tags(const Scene& scene, const glm::mat4& view_proj,
+                                 const ScreenLayout& layout) {
+  if (scene.avatars.size() < 2) return;
+  const glm::vec4& v = layout.view_rect();
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
+    const Avatar& av = scene.avatars[a];
+    if (av.skeleton.joints.empty()) continue;
+    // Above the highest point of the avatar (the head, or a raised hand).
+    glm::vec3 top = av.joint_position(0);
+    for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j)
+      if (!av.joints[j].hidden && av.joint_position(j).y > top.y) top = av.joint_position(j);
+    const glm::vec4 clip = view_proj * glm::vec4(top + glm::vec3(0, av.scale * 0.06f, 0), 1.0f);
+    if (clip.w <= 1e-4f) continue;
+    char text[96];
+    if (av.rate_hz > 0.0)
+      std::snprintf(text, sizeof text, "%zu: %s  %.0f frames/s", a, av.name.c_str(), av.rate_hz);
+    else
+      std::snprintf(text, sizeof text, "%zu: %s", a, av.name.c_str());
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const float x = v.x + (clip.x / clip.w * 0.5f + 0.5f) * v.z - size.x * 0.5f - 4.0f;
+    const float y = v.y + (1.0f - (clip.y / clip.w * 0.5f + 0.5f)) * v.w - size.y - 6.0f;
+    // Kept inside the 3D view, so a tag never hides under a panel.
+    const ImVec2 p0(std::clamp(x, v.x, std::max(v.x, v.x + v.z - size.x - 8.0f)),
+                    std::clamp(y, v.y, std::max(v.y, v.y + v.w - size.y - 4.0f)));
+    const ImVec2 p1(p0.x + size.x + 8.0f, p0.y + size.y + 4.0f);
+    const bool selected = static_cast<int>(a) == scene.selected_avatar;
+    const glm::vec3 c = glm::clamp(av.colour * 255.0f, 0.0f, 255.0f);
+    draw->AddRectFilled(p0, p1, IM_COL32(10, 12, 16, 210), 3.0f);
+    draw->AddRect(p0, p1, IM_COL32(c.r, c.g, c.b, selected ? 255 : 120), 3.0f, 0,
+                  selected ? 2.0f : 1.0f);
+    draw->AddText(ImVec2(p0.x + 4.0f, p0.y + 2.0f),
+                  selected ? IM_COL32(255, 225, 60, 255) : IM_COL32(235, 235, 235, 255), text);
+  }
 }
 
 }  // namespace mocap::viewer

@@ -55,7 +55,9 @@ void ConnectionPanel::draw(PanelContext& ctx) {
   }
   if (!c.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", c.error.c_str());
   if (c.available) draw_live_state(c);
-  ImGui::Text("%.1f frames/s  %.1f kB/s", c.frames_per_second, c.bytes_per_second / 1000.0);
+  // The stream's rate counts every avatar's frames; each avatar's own is in the list below.
+  ImGui::Text("%.1f frames/s%s  %.1f kB/s", c.frames_per_second,
+              c.avatars.size() > 1 ? " (all avatars)" : "", c.bytes_per_second / 1000.0);
   if (c.available) draw_network_health(c);
   ImGui::Text("%llu frames, %llu bytes", static_cast<unsigned long long>(c.frames_total),
               static_cast<unsigned long long>(c.bytes_total));

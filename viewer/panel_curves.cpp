@@ -90,28 +90,64 @@ void plot_channels(ImDrawList* dl, const Samples& s, const PlotFrame& f, int cou
   }
 }
 
+// A step of 1, 2 or 5 times a power of ten giving ticks at least `min_px` apart.
+double tick_step(double span, float px, float min_px) {
+  const double raw = span * min_px / std::max(px, 1.0f);
+  const double decade = std::pow(10.0, std::floor(std::log10(std::max(raw, 1e-9))));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * decade >= raw) return m * decade;
+  return 10.0 * decade;
+}
+
+// The value axis (degrees: zero and the extremes) and the time axis under the plot
+// (seconds of the clip; live, seconds before the newest sample).
+void draw_axes(ImDrawList* dl, const PlotFrame& f, float pad, ImVec2 origin, bool live) {
+  const ImU32 grid = IM_COL32(70, 74, 80, 255), text = IM_COL32(150, 150, 150, 255);
+  const float font = ImGui::GetFontSize();
+  char label[32];
+  for (float v : {f.hi - pad, 0.0f, f.lo + pad}) {
+    if (v < f.lo || v > f.hi) continue;
+    dl->AddLine(ImVec2(f.p0.x, f.y_of(v)), ImVec2(f.p1.x, f.y_of(v)), grid);
+    std::snprintf(label, sizeof label, "%.0f", static_cast<double>(v));
+    dl->AddText(ImVec2(origin.x, f.y_of(v) - font * 0.5f), text, label);
+  }
+  dl->AddText(ImVec2(origin.x, f.p1.y + 2.0f), text, "deg");
+  const double span = f.t1 - f.t0;
+  if (span <= 0.0) return;
+  const double step = tick_step(span, f.p1.x - f.p0.x, 70.0f);
+  const double zero = live ? f.t1 : 0.0;  // the time shown as 0
+  for (double t = zero + std::ceil((f.t0 - zero) / step - 1e-9) * step; t <= f.t1 + 1e-9;
+       t += step) {
+    const float x = f.x_of(t);
+    dl->AddLine(ImVec2(x, f.p1.y), ImVec2(x, f.p1.y + 3.0f), text);
+    dl->AddLine(ImVec2(x, f.p0.y), ImVec2(x, f.p1.y), IM_COL32(40, 43, 48, 255));
+    std::snprintf(label, sizeof label, "%g s", std::round((t - zero) / step) * step);
+    const float w = ImGui::CalcTextSize(label).x;
+    dl->AddText(ImVec2(std::clamp(x - w * 0.5f, f.p0.x, f.p1.x - w), f.p1.y + 2.0f), text, label);
+  }
+}
+
 }  // namespace
 
 void CurvesPanel::draw(PanelContext& ctx) {
-  const Scene& scene = ctx.scene;
+  Scene& scene = ctx.scene;
   if (ctx.layout.curves.empty()) return;
   if (!begin_docked("Curves", &ctx.settings.panels.curves, ctx.layout.curves)) {
     ImGui::End();
     return;
   }
-  const bool have_avatar = scene.selected_avatar >= 0 &&
-                           static_cast<std::size_t>(scene.selected_avatar) < scene.avatars.size();
-  const Avatar* av =
-      have_avatar ? &scene.avatars[static_cast<std::size_t>(scene.selected_avatar)] : nullptr;
-  const int joint = scene.selected_joint;
-  if (!av || joint < 0 || static_cast<std::size_t>(joint) >= av->skeleton.joints.size()) {
+  // The curve bone: the selection, kept when it is cleared, held while pinned.
+  scene.update_curve_bone();
+  const int joint = scene.curve_joint;
+  if (joint < 0) {
     ImGui::TextDisabled("Select a bone (click it, or a row of the bone table).");
     ImGui::End();
     return;
   }
+  const Avatar* av = &scene.avatars[static_cast<std::size_t>(scene.curve_avatar)];
   const Joint& j = av->skeleton.joints[static_cast<std::size_t>(joint)];
   // Playback curves belong to avatar 0, the clip's.
-  const bool playback = scene.clip != nullptr && scene.selected_avatar == 0;
+  const bool playback = scene.clip != nullptr && scene.curve_avatar == 0;
   if (playback && (curves_clip_ != scene.clip || curves_frames_ != scene.clip->frame_count ||
                    curves_joint_ != joint)) {
     clip_curves_ = extract_rotation_curves(*scene.clip, static_cast<std::size_t>(joint), true);
@@ -128,7 +164,7 @@ void CurvesPanel::draw(PanelContext& ctx) {
   }
   const ClipCurves* cc = playback && clip_curves_ ? &*clip_curves_ : nullptr;
   const bool live_ok =
-      !playback && scene.history_avatar == scene.selected_avatar && scene.history_joint == joint;
+      !playback && scene.history_avatar == scene.curve_avatar && scene.history_joint == joint;
   const std::size_t n = cc ? cc->angles.size() : live_ok ? scene.angle_history.size() : 0;
   if (n == 0)
     ImGui::TextDisabled(playback ? "no frames" : "no samples yet (waiting for frames)");
@@ -137,24 +173,28 @@ void CurvesPanel::draw(PanelContext& ctx) {
   ImGui::End();
 }
 
-// The bone's name and channel legend, its trail, the live window length.
+// The bone's name, whether it is pinned, the channel legend, its trail, the live window.
 void CurvesPanel::draw_header(PanelContext& ctx, const Joint& j, int joint, bool playback,
                               int& count) {
-  const Scene& scene = ctx.scene;
+  Scene& scene = ctx.scene;
   std::array<Channel, 3> channels{Channel::Xrotation, Channel::Yrotation, Channel::Zrotation};
   count = 0;
   for (Channel c : j.channels)
     if (is_rotation(c) && count < 3) channels[static_cast<std::size_t>(count++)] = c;
-  ImGui::Text("%s", j.name.c_str());
+  ImGui::Checkbox("pin", &scene.curve_pinned);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Keep the curves on this bone whatever is selected");
+  ImGui::SameLine();
+  const bool selected =
+      scene.selected_avatar == scene.curve_avatar && scene.selected_joint == joint;
+  ImGui::Text("%s%s", j.name.c_str(), selected ? "" : "  (not selected)");
   for (int k = 0; k < count; ++k) {
     ImGui::SameLine(0, 14);
     ImGui::PushStyleColor(ImGuiCol_Text, kChannelColour[k]);
     ImGui::TextUnformatted(channel_name(channels[static_cast<std::size_t>(k)]));
     ImGui::PopStyleColor();
   }
-  // The trail behind this bone, and its length.
-  bool trail_here = scene.trail.joint == joint && scene.trail.avatar == scene.selected_avatar;
-  if (ImGui::Checkbox("trail", &trail_here)) ctx.requests.trail_joint = trail_here ? joint : -1;
+  draw_trail_choice(ctx, joint);
   ImGui::SameLine();
   float trail_seconds = static_cast<float>(scene.trail.trail.length());
   ImGui::SetNextItemWidth(110);
@@ -168,6 +208,34 @@ void CurvesPanel::draw_header(PanelContext& ctx, const Joint& j, int joint, bool
     if (ImGui::SliderFloat("window", &window, 1.0f, 10.0f, "%.0f s"))
       ctx.settings.curves_seconds = window;
   }
+}
+
+// Where the trail is drawn, named: at this bone's joint (where it turns), or at the end of
+// the bone (its child joint: the forearm's end is the wrist, where its motion shows).
+void CurvesPanel::draw_trail_choice(PanelContext& ctx, int joint) {
+  const Scene& scene = ctx.scene;
+  const Avatar& av = scene.avatars[static_cast<std::size_t>(scene.curve_avatar)];
+  const auto& joints = av.skeleton.joints;
+  const bool ours = scene.trail.avatar == scene.curve_avatar && scene.trail.joint >= 0 &&
+                    static_cast<std::size_t>(scene.trail.joint) < joints.size();
+  char preview[96];
+  std::snprintf(preview, sizeof preview, "%s",
+                ours ? joints[static_cast<std::size_t>(scene.trail.joint)].name.c_str() : "off");
+  ImGui::TextUnformatted("trail at");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(170);
+  if (!ImGui::BeginCombo("##trail_at", preview)) return;
+  if (ImGui::Selectable("off", !ours)) ctx.requests.trail_joint = -1;
+  char item[128];
+  auto offer = [&](int j, const char* role) {
+    std::snprintf(item, sizeof item, "%s  (%s)", joints[static_cast<std::size_t>(j)].name.c_str(),
+                  role);
+    if (ImGui::Selectable(item, ours && scene.trail.joint == j)) ctx.requests.trail_joint = j;
+  };
+  offer(joint, "this joint");
+  for (std::size_t c = static_cast<std::size_t>(joint) + 1; c < joints.size(); ++c)
+    if (joints[c].parent == joint) offer(static_cast<int>(c), "end of the bone");
+  ImGui::EndCombo();
 }
 
 void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_ok, int count) {
@@ -199,9 +267,9 @@ void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_o
   // The plot rectangle.
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float axis_w = 46.0f;
+  const float axis_w = 46.0f, time_h = ImGui::GetFontSize() + 4.0f;
   const PlotFrame f{ImVec2(origin.x + axis_w, origin.y),
-                    ImVec2(origin.x + avail.x, origin.y + std::max(avail.y, 40.0f)),
+                    ImVec2(origin.x + avail.x, origin.y + std::max(avail.y - time_h, 40.0f)),
                     lo,
                     hi,
                     s.t0,
@@ -214,15 +282,7 @@ void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_o
         ImVec2(f.x_of(static_cast<double>(scene.playback.in_frame) * cc->frame_time), f.p0.y),
         ImVec2(f.x_of(static_cast<double>(scene.playback.out_frame) * cc->frame_time), f.p1.y),
         IM_COL32(60, 90, 70, 90));
-  // Grid: zero and the extremes.
-  char label[32];
-  for (float v : {hi - pad, 0.0f, lo + pad}) {
-    if (v < lo || v > hi) continue;
-    dl->AddLine(ImVec2(f.p0.x, f.y_of(v)), ImVec2(f.p1.x, f.y_of(v)), IM_COL32(70, 74, 80, 255));
-    std::snprintf(label, sizeof label, "%.0f", static_cast<double>(v));
-    dl->AddText(ImVec2(origin.x, f.y_of(v) - ImGui::GetFontSize() * 0.5f),
-                IM_COL32(150, 150, 150, 255), label);
-  }
+  draw_axes(dl, f, pad, origin, cc == nullptr);
   dl->PushClipRect(f.p0, f.p1, true);
   plot_channels(dl, s, f, count);
   // The playhead.
@@ -231,7 +291,7 @@ void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_o
     dl->AddLine(ImVec2(x, f.p0.y), ImVec2(x, f.p1.y), IM_COL32(255, 220, 60, 255), 1.5f);
   }
   dl->PopClipRect();
-  ImGui::Dummy(ImVec2(avail.x, f.p1.y - f.p0.y));
+  ImGui::Dummy(ImVec2(avail.x, f.p1.y - f.p0.y + time_h));
 }
 
 }  // namespace mocap::viewer

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "viewer/camera_rig.h"
+#include "viewer/frame_label.h"
 #include "viewer/panels.h"
 
 namespace mocap::viewer {
@@ -160,8 +161,9 @@ void StatusLine::draw(PanelContext& ctx) {
     ImGui::Text("%s", scene.source.c_str());
     if (scene.frame_count > 0) {
       ImGui::SameLine();
-      ImGui::Text("| frame %zu/%zu %s", scene.frame_index, scene.frame_count,
-                  scene.playing ? "playing" : "paused");
+      char frame[64];
+      format_frame_label(frame, sizeof frame, scene.frame_index, scene.frame_count);
+      ImGui::Text("| %s %s", frame, scene.playing ? "playing" : "paused");
     }
     ImGui::SameLine();
     const std::string_view camera = ctx.camera.mode_name();
@@ -220,6 +222,7 @@ void HelpPanel::draw(PanelContext& ctx) {
     ImGui::EndTable();
   }
   ImGui::TextDisabled("Mouse and keys reach the camera only when no panel has focus.");
+  ImGui::TextDisabled("Frames: %s.", kFrameConvention);
   ImGui::End();
 }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "viewer/frame_label.h"
 #include "viewer/panels.h"
 
 namespace mocap::viewer {
@@ -51,8 +52,11 @@ void TimelinePanel::draw_transport(PanelContext& ctx) {
   if (ImGui::Button(">|")) ctx.requests.seek_frame = static_cast<double>(p.out_frame);
   ImGui::SameLine();
   char format[96];
-  std::snprintf(format, sizeof format, "frame %%.0f / %zu   %.3f / %.3f s", p.frame_count - 1,
-                p.time, p.duration);
+  // The slider prints this text as it is (no conversion in it): the frame it names is the
+  // one the clock stands on, in the one convention of the viewer.
+  const int n = format_frame_label(format, sizeof format, p.frame, p.frame_count);
+  std::snprintf(format + n, sizeof format - static_cast<std::size_t>(n), "   %.3f / %.3f s", p.time,
+                p.duration);
   float position = static_cast<float>(p.position);
   ImGui::SetNextItemWidth(-1);
   if (ImGui::SliderFloat("##scrub", &position, 0.0f, static_cast<float>(last), format,

@@ -100,6 +100,7 @@ class CurvesPanel {
 
  private:
   void draw_header(PanelContext& ctx, const Joint& j, int joint, bool playback, int& count);
+  void draw_trail_choice(PanelContext& ctx, int joint);
   void draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_ok, int count);
   // The selected bone over the clip, extracted when the selection changes.
   std::optional<ClipCurves> clip_curves_;

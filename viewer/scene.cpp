@@ -170,19 +170,29 @@ int Avatar::joint_of_row(std::size_t row) const {
   return neuron ? neuron->joint_of_bone[row] : static_cast<int>(row);
 }
 
+void Scene::update_curve_bone() {
+  if (!curve_pinned && selected_joint >= 0) {
+    curve_avatar = selected_avatar;
+    curve_joint = selected_joint;
+  }
+  if (curve_avatar < 0 || static_cast<std::size_t>(curve_avatar) >= avatars.size() ||
+      curve_joint >=
+          static_cast<int>(avatars[static_cast<std::size_t>(curve_avatar)].skeleton.joints.size()))
+    curve_joint = -1;  // its avatar or skeleton went away
+}
+
 void Scene::record_live_samples(double time) {
-  if (selected_avatar >= 0 && static_cast<std::size_t>(selected_avatar) < avatars.size()) {
-    const Avatar& av = avatars[static_cast<std::size_t>(selected_avatar)];
-    if (selected_avatar != history_avatar || selected_joint != history_joint) {
+  update_curve_bone();
+  if (curve_joint >= 0) {
+    const Avatar& av = avatars[static_cast<std::size_t>(curve_avatar)];
+    if (curve_avatar != history_avatar || curve_joint != history_joint) {
       angle_history.clear();  // a new bone: its curve starts now
-      history_avatar = selected_avatar;
-      history_joint = selected_joint;
+      history_avatar = curve_avatar;
+      history_joint = curve_joint;
     }
-    if (selected_joint >= 0 &&
-        static_cast<std::size_t>(selected_joint) < av.skeleton.joints.size() &&
-        av.values.size() == av.skeleton.values_per_frame)
+    if (av.values.size() == av.skeleton.values_per_frame)
       angle_history.push(
-          time, joint_rotation_angles(av.skeleton.joints[static_cast<std::size_t>(selected_joint)],
+          time, joint_rotation_angles(av.skeleton.joints[static_cast<std::size_t>(curve_joint)],
                                       av.values));
   }
   if (trail.joint >= 0 && trail.avatar >= 0 &&

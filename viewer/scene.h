@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "stream/analysis/angle_history.h"
+#include "stream/analysis/trail.h"
 #include "stream/model/interpolation.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/model/pose.h"
 #include "stream/model/skeleton.h"
-#include "stream/analysis/trail.h"
 
 namespace mocap::viewer {
 
@@ -57,7 +57,8 @@ struct Avatar {
   std::vector<JointAlert> alerts;
   bool health_checked = false;
   // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
-  float scale = 170.0f;                   // largest extent of the rest pose (data units)
+  float scale = 170.0f;  // largest extent of the rest pose (data units)
+  double rate_hz = 0.0;  // live: the frames per second this avatar receives (0: not live)
   std::uint32_t skeleton_version = 0;     // bumped by set_skeleton (the camera frames anew)
   std::vector<float> joint_radius;        // sphere radius of every joint
   float bone_radius(float length) const;  // radius of a bone this long (floor and cap)
@@ -111,13 +112,19 @@ struct Scene {
   // The clip behind avatar 0 during file playback (the curves panel plots the selected
   // bone over it); null when live or without a file.
   const Clip* clip = nullptr;
-  // Live curves: the selected bone's angles over the last seconds. Whoever sets an avatar's
-  // values calls record_live_samples(time) after it (it follows the selection by itself).
+  // The bone the curves show: the selected one, kept when the selection is cleared (a click
+  // in empty space), and held on its bone whatever is selected while pinned.
+  int curve_avatar = 0, curve_joint = -1;
+  bool curve_pinned = false;
+  // Live curves: the curve bone's angles over the last seconds. Whoever sets an avatar's
+  // values calls record_live_samples(time) after it (it follows the curve bone by itself).
   AngleHistory angle_history{4096, 10.0};
   int history_avatar = -1, history_joint = -1;  // whose angles angle_history holds
   TrailView trail;
 
-  // Pushes the selected bone's angles into angle_history and the trail joint's position into
+  // The curve bone follows a new selection unless pinned (see curve_joint).
+  void update_curve_bone();
+  // Pushes the curve bone's angles into angle_history and the trail joint's position into
   // the trail, at `time` seconds (receive time or clip time). Allocation-free.
   void record_live_samples(double time);
 };

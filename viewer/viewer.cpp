@@ -177,6 +177,7 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   const auto t_scene = Clock::now();
 
   avatars_.draw_labels(scene, settings_, view_projection(), layout_);
+  avatars_.draw_name_tags(scene, view_projection(), layout_);
   draw_panels(scene, connection);
   ImGui::Render();
   const auto t_ui = Clock::now();

@@ -22,6 +22,7 @@
 #include "stream/model/demo_clip.h"
 #include "stream/model/interpolation.h"
 #include "test_support.h"
+#include "viewer/frame_label.h"
 #include "viewer/render_backend.h"
 #include "viewer/viewer.h"
 
@@ -201,6 +202,83 @@ TEST_CASE("trail: primed from the clip, then pushed as playback moves") {
   l.scene.record_live_samples(l.playback.clock().time());
   CHECK(l.scene.trail.trail.size() == 61);  // one in, the oldest out
   CHECK(l.scene.trail.trail.newest().time == doctest::Approx(201.0 / 60.0));
+}
+
+TEST_CASE("trail at the chosen joint: every point is that joint's FK position") {
+  Loaded l;
+  const Clip& clip = *l.scene.clip;
+  Pose pose(clip.skeleton);
+  // The forearm's own joint (the elbow) and the end of the forearm (the wrist): each trail
+  // runs exactly where forward kinematics puts the joint chosen, frame by frame.
+  for (const char* name : {"RightForeArm", "RightHand"}) {
+    const int joint = clip.skeleton.find(name);
+    REQUIRE(joint >= 0);
+    l.scene.trail.joint = joint;
+    l.scene.trail.trail.set_length(0.5);
+    l.playback.clock().seek_frame(240);
+    l.playback.update_avatar(l.scene.avatars[0]);
+    l.playback.prime_trail(l.scene);
+    l.playback.clock().play();
+    for (int step = 0; step < 20; ++step) {
+      l.playback.advance(1.0 / 60.0);
+      l.playback.update_avatar(l.scene.avatars[0]);
+      l.scene.record_live_samples(l.playback.clock().time());
+    }
+    l.playback.clock().pause();
+    const Trail& trail = l.scene.trail.trail;
+    REQUIRE(trail.size() > 20);
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < trail.size(); ++i) {
+      const double f = trail[i].time / clip.frame_time;
+      REQUIRE(std::abs(f - std::round(f)) < 1e-6);  // 60 fps steps land on frames
+      evaluate_pose(clip.skeleton, clip.frame(static_cast<std::size_t>(std::lround(f))), pose);
+      worst = std::max(worst, glm::length(trail[i].position -
+                                          pose.joint_position(static_cast<std::size_t>(joint))));
+    }
+    INFO(name);
+    CHECK(worst < 1e-3f);
+  }
+  // The two trails are not the same line: the wrist moves where the elbow does not.
+  CHECK(glm::length(l.avatar().joint_position(static_cast<std::size_t>(
+                        clip.skeleton.find("RightHand"))) -
+                    l.avatar().joint_position(static_cast<std::size_t>(
+                        clip.skeleton.find("RightForeArm")))) > 10.0f);
+}
+
+TEST_CASE("curves keep their bone when the selection is cleared, and hold it while pinned") {
+  viewer::Scene scene;
+  scene.avatars.emplace_back();
+  scene.avatars[0].set_skeleton(neuron_skeleton({}));
+  const Clip demo = make_demo_clip(1.0, 60.0, StreamLayout{});
+  const int fore = scene.avatars[0].skeleton.find("RightForeArm");
+  const int knee = scene.avatars[0].skeleton.find("LeftLeg");
+  scene.selected_joint = fore;
+  for (std::size_t f = 0; f < 10; ++f) {
+    scene.avatars[0].set_values(demo.frame(f));
+    scene.record_live_samples(static_cast<double>(f) / 60.0);
+  }
+  scene.selected_joint = -1;  // a click in empty space
+  for (std::size_t f = 10; f < 20; ++f) {
+    scene.avatars[0].set_values(demo.frame(f));
+    scene.record_live_samples(static_cast<double>(f) / 60.0);
+  }
+  CHECK(scene.curve_joint == fore);
+  CHECK(scene.angle_history.size() == 20);  // the curve went on through the cleared selection
+  scene.curve_pinned = true;
+  scene.selected_joint = knee;
+  scene.update_curve_bone();
+  CHECK(scene.curve_joint == fore);
+  scene.curve_pinned = false;
+  scene.update_curve_bone();
+  CHECK(scene.curve_joint == knee);
+}
+
+TEST_CASE("one frame-count convention: from 0, with the clip's frame count") {
+  char text[64];
+  viewer::format_frame_label(text, sizeof text, 60, 501);
+  CHECK(std::string(text) == "frame 60 of 501");
+  viewer::format_frame_label(text, sizeof text, 500, 501);
+  CHECK(std::string(text) == "frame 500 of 501");  // the last frame
 }
 
 TEST_CASE("live curves: record_live_samples follows the selected bone") {
