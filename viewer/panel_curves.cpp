@@ -194,6 +194,7 @@ void CurvesPanel::draw_header(PanelContext& ctx, const Joint& j, int joint, bool
     ImGui::TextUnformatted(channel_name(channels[static_cast<std::size_t>(k)]));
     ImGui::PopStyleColor();
   }
+  ImGui::SameLine(0, 20);  // one line of controls: the docked strip leaves the plot the rest
   draw_trail_choice(ctx, joint);
   ImGui::SameLine();
   float trail_seconds = static_cast<float>(scene.trail.trail.length());
@@ -269,7 +270,7 @@ void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_o
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float axis_w = 46.0f, time_h = ImGui::GetFontSize() + 4.0f;
   const PlotFrame f{ImVec2(origin.x + axis_w, origin.y),
-                    ImVec2(origin.x + avail.x, origin.y + std::max(avail.y - time_h, 40.0f)),
+                    ImVec2(origin.x + avail.x, origin.y + std::max(avail.y - time_h, 24.0f)),
                     lo,
                     hi,
                     s.t0,

@@ -75,6 +75,16 @@ WaveRun play_wave(bool fixed) {
         std::max(run.worst_off_centre, glm::length(sum / float(n) - centre) / (r.w * 0.5f));
     run.frames_out += out;
     ++run.frames;
+    if (f == 300) {  // mid-wave, to look at
+      mocap::test::Image img;
+      glm::ivec2 size;
+      v.view->read_pixels(img.rgba, size);
+      img.width = size.x;
+      img.height = size.y;
+      mocap::test::save_png(
+          mocap::test::output_dir() / (fixed ? "wave_hand_fixed.png" : "wave_hand_following.png"),
+          img);
+    }
   }
   return run;
 }

@@ -239,10 +239,10 @@ TEST_CASE("trail at the chosen joint: every point is that joint's FK position") 
     CHECK(worst < 1e-3f);
   }
   // The two trails are not the same line: the wrist moves where the elbow does not.
-  CHECK(glm::length(l.avatar().joint_position(static_cast<std::size_t>(
-                        clip.skeleton.find("RightHand"))) -
-                    l.avatar().joint_position(static_cast<std::size_t>(
-                        clip.skeleton.find("RightForeArm")))) > 10.0f);
+  CHECK(glm::length(
+            l.avatar().joint_position(static_cast<std::size_t>(clip.skeleton.find("RightHand"))) -
+            l.avatar().joint_position(
+                static_cast<std::size_t>(clip.skeleton.find("RightForeArm")))) > 10.0f);
 }
 
 TEST_CASE("curves keep their bone when the selection is cleared, and hold it while pinned") {
@@ -555,10 +555,10 @@ TEST_CASE("window session: settings.ini read at start, the command line wins, sa
   fs::create_directories(dir);
   const fs::path ini = dir / "settings.ini";
   std::ofstream(ini) << "playback_speed = 0.5\nloop = true\noverlay = name\nunits = m\n";
-  const int code = run_viewer(
-      "--config '" + ini.string() + "' --duration 1 --size 320x180 --speed 2 --no-loop '" +
-          demo_path().string() + "'",
-      "window_session", std::string("timeout 60 ") + mocap::test::kXvfbRun);
+  const int code = run_viewer("--config '" + ini.string() +
+                                  "' --duration 1 --size 320x180 --speed 2 --no-loop '" +
+                                  demo_path().string() + "'",
+                              "window_session", std::string("timeout 60 ") + mocap::test::kXvfbRun);
   REQUIRE(code == 0);
   app::ViewerOptions saved;
   CHECK(load_settings(ini, saved).warnings.empty());
