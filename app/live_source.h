@@ -113,6 +113,7 @@ class LiveSource {
 
  private:
   void fill_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void name_target(const ClientStatus& status, std::string& out) const;
   void connect_now();
 
   std::unique_ptr<StreamServer> demo_;
