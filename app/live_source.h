@@ -56,6 +56,19 @@ class LiveScene {
   SensorHealthOptions health_options_;
 };
 
+// Frames per second of each stream avatar, from the client's per-avatar frame counts
+// sampled every half second (the client's own rate counts every avatar's frames together).
+class AvatarRates {
+ public:
+  void update(const std::array<AvatarInfo, kMaxAvatars>& avatars, std::int64_t now_ns);
+  double hz(std::size_t avatar) const { return avatar < hz_.size() ? hz_[avatar] : 0.0; }
+
+ private:
+  std::array<std::uint64_t, kMaxAvatars> frames_{};
+  std::array<double, kMaxAvatars> hz_{};
+  std::int64_t since_ns_ = 0;
+};
+
 struct LiveOptions {
   ClientConfig config;
   bool connect_on_start = false;  // --connect / --demo
@@ -103,6 +116,7 @@ class LiveSource {
   std::unique_ptr<StreamClient> client_;
   ClientConfig config_;  // what connect() uses; the panel edits it
   LiveScene live_scene_;
+  AvatarRates rates_;
   bool drives_scene_ = false;
   bool take_over_ = false;  // the next frame replaces whatever the scene showed
   std::size_t scene_avatars_ = 0;
