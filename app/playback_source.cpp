@@ -25,7 +25,12 @@ bool PlaybackSource::apply(const viewer::UiRequests& r) {
   if (!has_clip_ || clip_.frame_count == 0) return false;
   const std::size_t before = clock_.frame();
   bool jumped = false;
-  if (r.toggle_pause) clock_.toggle();
+  if (r.toggle_pause) {
+    clock_.toggle();
+    // Paused, the clip stands on the frame it shows: the pose and the table are that
+    // frame's values as in the file, not a blend under its number.
+    if (!clock_.playing()) clock_.seek_frame(clock_.frame());
+  }
   if (r.step_frames) {
     clock_.step(r.step_frames);
     jumped = true;
@@ -61,7 +66,9 @@ void PlaybackSource::update_avatar(viewer::Avatar& avatar) {
     interpolate_frame(clip_.skeleton, a, b, static_cast<float>(t), interpolation, scratch_);
   }
   if (root_in_place) make_root_in_place(clip_.skeleton, scratch_);
-  avatar.set_values(scratch_);
+  // The values shown (the bone table, a one-frame export) are the file's frame the clock
+  // stands on, the frame the status line names; the pose is drawn between frames.
+  avatar.set_values(a, scratch_);
 }
 
 void PlaybackSource::describe(viewer::Scene& scene) const {
@@ -101,12 +108,15 @@ void PlaybackSource::prime_trail(viewer::Scene& scene) {
   const double first =
       std::max(static_cast<double>(clock_.in_frame()), std::ceil((now - tv.trail.length()) / ft));
   const glm::vec3 offset = scene.avatars[0].offset;
+  const float unit_scale = scene.avatars[0].unit_scale;
   for (std::size_t f = static_cast<std::size_t>(std::max(0.0, first)); f <= clock_.frame(); ++f) {
     std::copy_n(clip_.frame(f).begin(), scratch_.size(), scratch_.begin());
     if (root_in_place) make_root_in_place(clip_.skeleton, scratch_);
     evaluate_pose(clip_.skeleton, scratch_, trail_pose_);
-    tv.trail.push(static_cast<double>(f) * ft,
-                  trail_pose_.joint_position(static_cast<std::size_t>(tv.joint)) + offset);
+    // The avatar's pose is in centimetres (a generic file's units setting): so is its trail.
+    tv.trail.push(
+        static_cast<double>(f) * ft,
+        trail_pose_.joint_position(static_cast<std::size_t>(tv.joint)) * unit_scale + offset);
   }
 }
 
@@ -160,10 +170,12 @@ bool apply_start_options(PlaybackSource& p, const ViewerOptions& o, bool default
     c.seek_frame(static_cast<std::size_t>(o.frame));
   }
   const bool playing = o.play || (!o.pause && default_playing);
-  if (playing && n > 1)
+  if (playing && n > 1) {
     c.play();
-  else
+  } else {
     c.pause();
+    c.seek_frame(c.frame());  // --time between two frames: paused on the one it names
+  }
   return true;
 }
 

@@ -74,47 +74,59 @@ Session::Session(std::optional<std::filesystem::path> settings_path, Settings us
 }
 
 int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& settings) {
-  std::string error;
-  if (!o.file.empty()) {
-    Clip clip;
+  start_options_ = o;
+  scene_.avatars[0].name = "T-pose";
+  show_tpose(scene_, settings);
+  settings.recent_files = user_.recent_files;
+  scene_.trail.trail.set_length(o.trail_seconds);
+  std::string problem;
+  if (o.file.empty()) {
+    problem = apply_start_state(o, false);
+  } else {
+    // A window reads as File > Open does (a file cut short is offered, not refused); a
+    // screenshot is a one-shot command and refuses it (exit 1, file:line:col).
+    const bool window = o.screenshot.empty();
+    BvhReadOptions read;
+    read.recover = window;
+    std::optional<Clip> clip;
+    std::string error;
     try {
-      clip = read_bvh_file(o.file, BvhReadOptions{});
+      clip = read_bvh_file(o.file, read);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", e.what());
+      error = e.what();
+    }
+    if (!window && !clip) {
+      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
       return 1;
     }
-    install_clip(scene_, playback_, std::move(clip), o.file);
-    if (!apply_start_options(playback_, o, o.screenshot.empty(), error)) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
-      return 2;
-    }
+    // Not installed (an error shown, or a file cut short waiting): the start state waits too.
+    if (!receive_file(std::move(clip), error, o.file, true, settings)) return 0;
+    problem = apply_start_state(o, true);
+  }
+  if (problem.empty()) return 0;
+  std::fprintf(stderr, "mocap-viewer: %s\n", problem.c_str());
+  return 2;
+}
+
+std::string Session::apply_start_state(const ViewerOptions& o, bool have_file) {
+  std::string error;
+  if (have_file) {
+    if (!apply_start_options(playback_, o, o.screenshot.empty(), error)) return error;
     playback_.update_avatar(scene_.avatars[0]);
     playback_.describe(scene_);
-    if (settings_path_) add_recent_file(user_, std::filesystem::absolute(o.file).string());
-  } else {
-    scene_.avatars[0].name = "T-pose";
-    show_tpose(scene_, settings);
   }
-  settings.recent_files = user_.recent_files;
   if (!o.select.empty()) {
     scene_.selected_joint = find_bone(scene_.avatars[0], o.select);
-    if (scene_.selected_joint < 0) {
-      std::fprintf(stderr, "mocap-viewer: --select %s: no such bone (name or stream index)\n",
-                   o.select.c_str());
-      return 2;
-    }
+    if (scene_.selected_joint < 0)
+      return "--select " + o.select + ": no such bone (name or stream index)";
   }
-  scene_.trail.trail.set_length(o.trail_seconds);
   if (!o.trail.empty()) {
     scene_.trail.joint = find_bone(scene_.avatars[0], o.trail);
-    if (scene_.trail.joint < 0) {
-      std::fprintf(stderr, "mocap-viewer: --trail %s: no such joint (name or stream index)\n",
-                   o.trail.c_str());
-      return 2;
-    }
+    if (scene_.trail.joint < 0)
+      return "--trail " + o.trail + ": no such joint (name or stream index)";
     playback_.prime_trail(scene_);
   }
-  return 0;
+  return {};
 }
 
 int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& settings) {
@@ -165,40 +177,97 @@ void Session::finish_background_load(viewer::ViewerSettings& settings) {
   std::string load_error;
   if (!loader_.poll(loaded, load_error)) return;
   scene_.file.loading = false;
-  const std::string path = loader_.path().string();
-  if (loaded) {
-    for (const std::string& w : loaded->warnings)
-      std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), w.c_str());
-    install_clip(scene_, playback_, std::move(*loaded), path);
-    if (live_) live_->release_scene();  // the file now drives the scene
+  if (receive_file(std::move(loaded), load_error, loader_.path().string(), false, settings))
     playback_.clock().play();
-    add_recent_file(user_, std::filesystem::absolute(path).string());
-    settings.recent_files = user_.recent_files;
-    scene_.file.message = "opened " + path;
-    if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
-  } else if (load_error == "cancelled") {
-    scene_.file.message = "cancelled opening " + path;
-  } else {
-    scene_.file.error = load_error;
-    ++scene_.file.error_serial;
-    std::fprintf(stderr, "mocap-viewer: %s\n", load_error.c_str());
+}
+
+bool Session::receive_file(std::optional<Clip> clip, const std::string& error,
+                           const std::string& path, bool from_command_line,
+                           viewer::ViewerSettings& settings) {
+  if (!clip) {
+    if (error == "cancelled")
+      scene_.file.message = "cancelled opening " + path;
+    else
+      show_file_error(error);
+    return false;
   }
+  if (!clip->warnings.empty()) {
+    // Cut short: the same words on stderr and in the window, whatever opened it.
+    std::string what;
+    for (const std::string& w : clip->warnings) {
+      std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), w.c_str());
+      what += path + ": " + w + "\n";
+    }
+    scene_.file.cut_short = what;
+    scene_.file.cut_short_frames = clip->frame_count;
+    ++scene_.file.cut_short_serial;
+    pending_ = PendingFile{std::move(*clip), path, from_command_line};
+    return false;
+  }
+  install_file(std::move(*clip), path, settings);
+  return true;
+}
+
+void Session::install_file(Clip clip, const std::string& path, viewer::ViewerSettings& settings) {
+  install_clip(scene_, playback_, std::move(clip), path);
+  apply_file_units(settings);
+  if (live_) live_->release_scene();  // the file now drives the scene
+  add_recent_file(user_, std::filesystem::absolute(path).string());
+  settings.recent_files = user_.recent_files;
+  scene_.file.message = "opened " + path;
+  if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
+}
+
+void Session::show_file_error(const std::string& error) {
+  scene_.file.error = error;
+  ++scene_.file.error_serial;
+  std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
+}
+
+void Session::answer_cut_short(bool open, viewer::ViewerSettings& settings) {
+  if (!pending_) return;
+  PendingFile file = std::move(*pending_);
+  pending_.reset();
+  scene_.file.cut_short.clear();
+  if (!open) {
+    scene_.file.message = "did not open " + file.path;
+    return;
+  }
+  install_file(std::move(file.clip), file.path, settings);
+  if (!file.from_command_line) {
+    playback_.clock().play();
+    return;
+  }
+  if (const std::string problem = apply_start_state(start_options_, true); !problem.empty())
+    show_file_error(problem);
+}
+
+bool Session::apply_file_units(const viewer::ViewerSettings& settings) {
+  if (!playback_.has_clip() || scene_.avatars.empty() || (live_ && live_->drives_scene()))
+    return false;
+  viewer::Avatar& avatar = scene_.avatars[0];
+  const float before = avatar.unit_scale;
+  avatar.set_unit_scale(viewer::centimetres_per(settings.file_units));
+  if (avatar.unit_scale == before) return false;
+  if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
+  return true;
 }
 
 bool Session::update(double dt, viewer::ViewerSettings& settings) {
   finish_background_load(settings);
   step_playback(dt);
-  if (!live_) return false;
+  const bool rescaled = apply_file_units(settings);  // another size: frame it again
+  if (!live_) return rescaled;
   // New live frames: the curves and the trail follow them (at their receive time).
   if (live_->update(scene_, settings, connection_) > 0)
     scene_.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
   // More avatars (or another arrangement): frame them all again.
   if (scene_.avatars.size() == framed_avatars_ &&
       settings.avatars_side_by_side == framed_side_by_side_)
-    return false;
+    return rescaled;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
-  return framed_avatars_ > 1;
+  return rescaled || framed_avatars_ > 1;
 }
 
 void Session::start_open(const std::string& path) {
@@ -219,6 +288,7 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
   }
   if (open_path) start_open(*open_path);
   if (req.cancel_load) loader_.cancel();
+  if (req.open_cut_short) answer_cut_short(*req.open_cut_short, settings);
   if (req.export_csv) export_csv(scene_, playback_, *req.export_csv, scene_.file.message);
   if (req.trail_joint) {
     scene_.trail.avatar = scene_.selected_avatar;

@@ -25,7 +25,9 @@ class Session {
   Session(std::optional<std::filesystem::path> settings_path, Settings user);
 
   // Avatar 0 from FILE (or the Neuron T-pose), the start options, --select and --trail.
-  // Returns 0, or the exit code after printing the error.
+  // Returns 0, or the exit code after printing the error. In a window a file that cannot be
+  // read is no exit: the window opens on the T-pose and shows the error (stderr too), and a
+  // file cut short asks, as from File > Open; a --screenshot still exits 1 on either.
   int open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& settings);
   // The live source of this run (--connect / --demo connect at once; a window always has
   // one; a plain screenshot none) and --record. 0 or the exit code after printing the error.
@@ -52,6 +54,19 @@ class Session {
  private:
   void finish_background_load(viewer::ViewerSettings& settings);
   void start_open(const std::string& path);
+  // Every entry point's read file ends here (the command line, File > Open, recent files,
+  // a drop, Open take): an error is shown, a file cut short waits for the user's choice,
+  // a good one is installed. False when it was not installed now.
+  bool receive_file(std::optional<Clip> clip, const std::string& error, const std::string& path,
+                    bool from_command_line, viewer::ViewerSettings& settings);
+  void install_file(Clip clip, const std::string& path, viewer::ViewerSettings& settings);
+  void show_file_error(const std::string& error);
+  // The command line's state for its file and the T-pose: playback start options,
+  // --select, --trail. Empty, or what is wrong.
+  std::string apply_start_state(const ViewerOptions& o, bool have_file);
+  void answer_cut_short(bool open, viewer::ViewerSettings& settings);
+  // Avatar 0 of a generic file in the units the settings say; true when that changed it.
+  bool apply_file_units(const viewer::ViewerSettings& settings);
 
   std::optional<std::filesystem::path> settings_path_;
   Settings user_;
@@ -60,6 +75,14 @@ class Session {
   PlaybackSource playback_;
   std::unique_ptr<LiveSource> live_;
   BackgroundLoad loader_;
+  // A file cut short, read but not installed until the user says so.
+  struct PendingFile {
+    Clip clip;
+    std::string path;
+    bool from_command_line = false;
+  };
+  std::optional<PendingFile> pending_;
+  ViewerOptions start_options_;  // the command line: its file's start state, if it waits
   std::size_t framed_avatars_ = 1;
   bool framed_side_by_side_ = true;
 };

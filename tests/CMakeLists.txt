@@ -2,6 +2,7 @@
 #   unit/    stream/ logic, no threads, no GL          -> label unit
 #   net/     real loopback sockets and threads          -> label net (also run under TSan)
 #   golden/  OSMesa screenshots against PNG baselines   -> label golden
+#   viewer/  viewer/ logic without GL (number format)   -> label unit
 #   bench/   one program per benchmark, not timed tests (run by tests/run-benchmarks.sh)
 #   fuzz/    libFuzzer targets, clang with MOCAP_FUZZ=ON
 set(MOCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
@@ -44,10 +45,18 @@ if(MOCAP_BUILD_TESTS)
   mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
+    mocap_test_suite(mocap_viewer_unit_tests viewer unit mocap_viewer)  # viewer/ logic, no GL
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)
     endif()
+    # The Open dialog from the keyboard alone, in the real window under Xvfb (xdotool).
+    add_test(NAME "golden: window: the Open dialog works from the keyboard"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/open_dialog_keys_test.sh
+                     $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output
+                     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/bvh_reader/valid-neuron-180-2f.bvh)
+    set_tests_properties("golden: window: the Open dialog works from the keyboard" PROPERTIES
+      LABELS golden TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works")
   endif()
 
   # Command-line contract of the one-shot file commands (exit codes and output format).

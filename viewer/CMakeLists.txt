@@ -5,7 +5,7 @@ add_library(mocap_viewer STATIC
   layout.cpp camera_rig.cpp avatar_layer.cpp labels.cpp
   viewer.cpp viewer_input.cpp
   panel_connection.cpp panel_settings.cpp bone_table.cpp panel_file.cpp panel_timeline.cpp
-  panel_curves.cpp)
+  panel_curves.cpp number_format.cpp)
 target_include_directories(mocap_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_viewer PUBLIC mocap_model mocap_analysis mocap_imgui mocap_glad glfw
                                    PkgConfig::OSMESA mocap_shaders PRIVATE mocap_warnings)

@@ -1,10 +1,14 @@
 // The File side of the UI: the main menu bar (Open..., Recent, Export), the Open dialog with
-// a small folder browser, the export dialog, the loading progress window and the error popup.
+// a small folder browser (mouse or keyboard), the export dialog, the loading progress
+// window, the error popup and the question a file cut short asks.
 // The viewer only asks (UiRequests::open_path, export_csv, cancel_load); the app does the work.
 #include <imgui.h>
+#include <imgui_internal.h>  // ClearActiveID: Up/Down take the keys from the path field
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <system_error>
 
@@ -101,6 +105,9 @@ void OpenDialog::draw(PanelContext& ctx) {
     if (dir_.empty() && !ctx.settings.recent_files.empty())
       dir_ = std::filesystem::path(ctx.settings.recent_files.front()).parent_path().string();
     refresh();
+    highlight_ = -1;
+    focus_path_ = true;
+    close_ = false;
     ImGui::OpenPopup("Open a BVH file");
   }
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
@@ -108,50 +115,150 @@ void OpenDialog::draw(PanelContext& ctx) {
       ImVec2(std::min(620.0f, display.x - 40), std::min(440.0f, display.y - 40)),
       ImGuiCond_Appearing);
   if (ImGui::BeginPopupModal("Open a BVH file", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::SetNextItemWidth(-80);
-    const bool enter = ImGui::InputText("##path", path_buffer_, sizeof path_buffer_,
-                                        ImGuiInputTextFlags_EnterReturnsTrue);
-    ImGui::SameLine();
-    if ((ImGui::Button("Open") || enter) && path_buffer_[0]) {
-      ctx.requests.open_path = std::string(path_buffer_);
-      ImGui::CloseCurrentPopup();
+    const bool path_was_empty = path_buffer_[0] == '\0';
+    if (focus_path_) {
+      ImGui::SetKeyboardFocusHere();
+      focus_path_ = false;
     }
+    ImGui::SetNextItemWidth(-80);
+    const bool enter =
+        ImGui::InputTextWithHint("##path", "a file or folder, or pick one below", path_buffer_,
+                                 sizeof path_buffer_, ImGuiInputTextFlags_EnterReturnsTrue);
+    path_active_ = ImGui::IsItemActive();
+    ImGui::SameLine();
+    const bool submitted = ImGui::Button("Open") || enter;
+    if (submitted) submit_typed(ctx);
     ImGui::TextDisabled("in %s", dir_.c_str());
     ImGui::SameLine();
-    if (ImGui::SmallButton("up")) {
-      dir_ = std::filesystem::path(dir_).parent_path().string();
-      refresh();
-    }
+    if (ImGui::SmallButton("up"))
+      go_to(std::filesystem::path(dir_).parent_path().string(),
+            std::filesystem::path(dir_).filename().string());
     draw_browser(ctx);
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel")) close_ = true;
+    ImGui::SameLine();
+    ImGui::TextDisabled("Up/Down, Enter, Backspace: parent folder, Esc: close");
+    handle_keys(ctx, path_was_empty, submitted);
+    if (close_) {
+      close_ = false;
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
 }
 
+void OpenDialog::handle_keys(PanelContext& ctx, bool path_was_empty, bool submitted) {
+  auto pressed = [](ImGuiKey key, bool repeat) {
+    return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), repeat);
+  };
+  if (pressed(ImGuiKey_Escape, false)) {
+    close_ = true;
+    return;
+  }
+  const int count = static_cast<int>(entries_.size());
+  const bool down = pressed(ImGuiKey_DownArrow, true), up = pressed(ImGuiKey_UpArrow, true);
+  if ((down || up) && count > 0) {
+    highlight_ = down ? std::min(highlight_ + 1, count - 1)
+                      : (highlight_ < 0 ? count - 1 : std::max(highlight_ - 1, 0));
+    scroll_to_highlight_ = true;
+    // The keys now belong to the list: Enter opens the entry, Backspace goes up.
+    if (path_active_) ImGui::ClearActiveID();
+    path_active_ = false;
+  }
+  if (!submitted && !path_active_ && pressed(ImGuiKey_Enter, false) && highlight_ >= 0 &&
+      highlight_ < count) {
+    activate(ctx, static_cast<std::size_t>(highlight_));
+    return;
+  }
+  // Backspace in a path field with text edits it; in the list, or from an empty field (not
+  // a held key that just emptied it), it goes to the parent folder.
+  if (pressed(ImGuiKey_Backspace, false) && (!path_active_ || path_was_empty))
+    go_to(std::filesystem::path(dir_).parent_path().string(),
+          std::filesystem::path(dir_).filename().string());
+}
+
+// What was typed: a folder opens in the browser ("is a directory" is no error here), a
+// file is asked for; relative to the folder shown, "~" for the home folder.
+void OpenDialog::submit_typed(PanelContext& ctx) {
+  namespace fs = std::filesystem;
+  std::string text = path_buffer_;
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  if (text.empty()) {
+    if (highlight_ >= 0 && highlight_ < static_cast<int>(entries_.size()))
+      activate(ctx, static_cast<std::size_t>(highlight_));
+    return;
+  }
+  if (text == "~" || text.starts_with("~/"))
+    if (const char* home = std::getenv("HOME")) text = std::string(home) + text.substr(1);
+  fs::path path(text);
+  if (path.is_relative()) path = fs::path(dir_) / path;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    go_to(fs::weakly_canonical(path, ec).string());
+    path_buffer_[0] = '\0';
+    focus_path_ = true;
+    return;
+  }
+  if (!fs::exists(path, ec)) {
+    error_ = text + ": no such file or folder";
+    focus_path_ = true;
+    return;
+  }
+  open_file(ctx, path.string());
+}
+
+void OpenDialog::activate(PanelContext& ctx, std::size_t entry) {
+  const auto& [name, is_dir] = entries_[entry];
+  const std::string full = (std::filesystem::path(dir_) / name).string();
+  if (is_dir)
+    go_to(full);
+  else
+    open_file(ctx, full);
+}
+
+void OpenDialog::go_to(std::string dir, const std::string& highlight_name) {
+  if (dir.empty()) return;
+  dir_ = std::move(dir);
+  refresh();
+  highlight_ = -1;
+  for (std::size_t i = 0; i < entries_.size(); ++i)
+    if (!highlight_name.empty() && entries_[i].first == highlight_name)
+      highlight_ = static_cast<int>(i);  // back up: on the folder just left
+  scroll_to_highlight_ = highlight_ >= 0;
+}
+
+void OpenDialog::open_file(PanelContext& ctx, const std::string& path) {
+  ctx.requests.open_path = path;
+  close_ = true;
+}
+
 void OpenDialog::draw_browser(PanelContext& ctx) {
-  if (ImGui::BeginChild("##browser", ImVec2(0, -ImGui::GetFrameHeightWithSpacing()), true)) {
+  const float footer = ImGui::GetFrameHeightWithSpacing();
+  if (ImGui::BeginChild("##browser", ImVec2(0, -footer), true)) {
     if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "%s", error_.c_str());
-    std::string enter_dir;
-    for (const auto& [name, dir] : entries_) {
+    int clicked = -1;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      const auto& [name, dir] = entries_[i];
       char label[600];
       std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
-      if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick)) {
-        const std::string full = (std::filesystem::path(dir_) / name).string();
-        if (dir) {
-          enter_dir = full;
-        } else {
-          std::snprintf(path_buffer_, sizeof path_buffer_, "%s", full.c_str());
-          if (ImGui::IsMouseDoubleClicked(0)) {
-            ctx.requests.open_path = full;
-            ImGui::CloseCurrentPopup();
-          }
-        }
+      const bool highlighted = static_cast<int>(i) == highlight_;
+      if (ImGui::Selectable(label, highlighted, ImGuiSelectableFlags_AllowDoubleClick))
+        clicked = static_cast<int>(i);
+      if (highlighted && scroll_to_highlight_) {
+        ImGui::SetScrollHereY(0.5f);
+        scroll_to_highlight_ = false;
       }
     }
     if (entries_.empty() && error_.empty()) ImGui::TextDisabled("no folders or .bvh files here");
-    if (!enter_dir.empty()) {
-      dir_ = enter_dir;
-      refresh();
+    if (clicked >= 0) {
+      // A click on a folder opens it; on a file it picks it (a double click opens it).
+      highlight_ = clicked;
+      const auto& [name, dir] = entries_[static_cast<std::size_t>(clicked)];
+      if (dir || ImGui::IsMouseDoubleClicked(0)) {
+        activate(ctx, static_cast<std::size_t>(clicked));
+      } else {
+        const std::string full = (std::filesystem::path(dir_) / name).string();
+        std::snprintf(path_buffer_, sizeof path_buffer_, "%s", full.c_str());
+      }
     }
   }
   ImGui::EndChild();
@@ -218,7 +325,44 @@ void FileMenu::draw_popups(PanelContext& ctx) {
   open_.draw(ctx);
   export_.draw(ctx);
   draw_error(ctx);
+  draw_cut_short(ctx);
   draw_loading(ctx);
+}
+
+// A file cut short, from whichever entry point: say what is wrong, let the user choose.
+void FileMenu::draw_cut_short(PanelContext& ctx) {
+  const FileView& file = ctx.scene.file;
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  if (!file.cut_short.empty() && file.cut_short_serial != shown_cut_short_serial_) {
+    shown_cut_short_serial_ = file.cut_short_serial;
+    ImGui::OpenPopup("File cut short");
+  }
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Appearing,
+                          ImVec2(0.5f, 0.5f));
+  if (!ImGui::BeginPopupModal("File cut short", nullptr,
+                              ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
+    return;
+  ImGui::PushTextWrapPos(std::min(700.0f, display.x - 60));
+  ImGui::TextUnformatted(file.cut_short.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::Spacing();
+  char open_label[64];
+  if (file.cut_short_frames == 0)
+    std::snprintf(open_label, sizeof open_label, "Open the skeleton (no frame is readable)");
+  else
+    std::snprintf(open_label, sizeof open_label, "Open the %zu readable frame%s",
+                  file.cut_short_frames, file.cut_short_frames == 1 ? "" : "s");
+  if (ImGui::Button(open_label)) {
+    ctx.requests.open_cut_short = true;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Do not open") ||
+      ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    ctx.requests.open_cut_short = false;
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
 }
 
 // A failed open: once per error.

@@ -1,11 +1,13 @@
-// The Settings panel (rotation order, skeleton, units, labels, camera, avatars, panels), the
-// status line along the bottom and the Help panel.
+// The Settings panel (rotation order and skeleton for Neuron data, or a generic file's units;
+// display units and decimals, labels, camera, avatars, panels), the status line along the
+// bottom and the Help panel.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cstdio>
 
 #include "viewer/camera_rig.h"
+#include "viewer/number_format.h"
 #include "viewer/panels.h"
 
 namespace mocap::viewer {
@@ -57,27 +59,11 @@ void SettingsPanel::draw(PanelContext& ctx) {
     ImGui::End();
     return;
   }
-  char order_name[8];
-  std::snprintf(order_name, sizeof order_name, "%.*s",
-                static_cast<int>(to_string(ctx.settings.order).size()),
-                to_string(ctx.settings.order).data());
-  if (ImGui::BeginCombo("rotation order", order_name)) {
-    for (EulerOrder o : kAllEulerOrders) {
-      char name[8];
-      std::snprintf(name, sizeof name, "%.*s", static_cast<int>(to_string(o).size()),
-                    to_string(o).data());
-      if (ImGui::Selectable(name, o == ctx.settings.order)) {
-        ctx.settings.order = o;
-        ctx.requests.order = o;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  int variant = static_cast<int>(ctx.settings.variant);
-  if (ImGui::Combo("skeleton", &variant, "Axis Neuron\0Axis Studio\0")) {
-    ctx.settings.variant = static_cast<NeuronVariant>(variant);
-    ctx.requests.variant = ctx.settings.variant;
-  }
+  const bool generic_file = scene.clip && !scene.avatars.empty() && !scene.avatars[0].neuron;
+  if (generic_file)
+    draw_file_units(ctx);  // rotation order and skeleton names are the Neuron stream's
+  else
+    draw_stream_settings(ctx);
   int units = static_cast<int>(ctx.settings.units);
   ImGui::TextUnformatted("units");
   ImGui::SameLine(110);
@@ -85,6 +71,10 @@ void SettingsPanel::draw(PanelContext& ctx) {
   ImGui::SameLine();
   ImGui::RadioButton("m", &units, 1);
   ctx.settings.units = static_cast<Units>(units);
+  ImGui::SameLine(0, 24);
+  ImGui::SetNextItemWidth(90);
+  if (ImGui::InputInt("decimals", &ctx.settings.decimals, 1, 1))
+    ctx.settings.decimals = std::clamp(ctx.settings.decimals, 0, kMaxDecimals);
   int overlay = static_cast<int>(ctx.settings.overlay);
   ImGui::TextUnformatted("labels");
   ImGui::SameLine(110);
@@ -111,6 +101,44 @@ void SettingsPanel::draw(PanelContext& ctx) {
   ImGui::SameLine();
   ImGui::Checkbox("help", &ctx.settings.panels.help);
   ImGui::End();
+}
+
+// The live stream's rotation order and skeleton names (also the T-pose's): a Neuron matter.
+void SettingsPanel::draw_stream_settings(PanelContext& ctx) {
+  char order_name[8];
+  std::snprintf(order_name, sizeof order_name, "%.*s",
+                static_cast<int>(to_string(ctx.settings.order).size()),
+                to_string(ctx.settings.order).data());
+  if (ImGui::BeginCombo("rotation order", order_name)) {
+    for (EulerOrder o : kAllEulerOrders) {
+      char name[8];
+      std::snprintf(name, sizeof name, "%.*s", static_cast<int>(to_string(o).size()),
+                    to_string(o).data());
+      if (ImGui::Selectable(name, o == ctx.settings.order)) {
+        ctx.settings.order = o;
+        ctx.requests.order = o;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  int variant = static_cast<int>(ctx.settings.variant);
+  if (ImGui::Combo("skeleton", &variant, "Axis Neuron\0Axis Studio\0")) {
+    ctx.settings.variant = static_cast<NeuronVariant>(variant);
+    ctx.requests.variant = ctx.settings.variant;
+  }
+}
+
+// A generic file: the units its lengths are in (a take in inches shows at its real size).
+void SettingsPanel::draw_file_units(PanelContext& ctx) {
+  int file_units = static_cast<int>(ctx.settings.file_units);
+  ImGui::TextUnformatted("file in");
+  ImGui::SameLine(110);
+  ImGui::RadioButton("cm##file", &file_units, static_cast<int>(FileUnits::Centimetres));
+  ImGui::SameLine();
+  ImGui::RadioButton("m##file", &file_units, static_cast<int>(FileUnits::Metres));
+  ImGui::SameLine();
+  ImGui::RadioButton("inches##file", &file_units, static_cast<int>(FileUnits::Inches));
+  ctx.settings.file_units = static_cast<FileUnits>(file_units);
 }
 
 // The camera presets, follow and frame.

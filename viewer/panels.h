@@ -3,6 +3,7 @@
 #pragma once
 #include <imgui.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -31,43 +32,57 @@ class ConnectionPanel {
   bool fields_loaded_ = false;
 };
 
-// Settings: rotation order, skeleton variant, units, labels, camera, avatars, panels.
+// Settings: rotation order and skeleton variant (Neuron data) or file units (a generic
+// file), units and decimals, labels, camera, avatars, panels.
 class SettingsPanel {
  public:
   void draw(PanelContext& ctx);
 
  private:
+  void draw_stream_settings(PanelContext& ctx);
+  void draw_file_units(PanelContext& ctx);
   void draw_camera_settings(PanelContext& ctx);
   void draw_avatar_settings(PanelContext& ctx);
 };
 
-// The bone table: every bone of the selected avatar with its IDs and its values as received,
-// filtered, sortable by any column, scrolled to the selection.
+// The bone table: every bone of the selected avatar with its values as received (live) or
+// as in the file (the frame the clock stands on), in fixed point at the chosen precision;
+// filtered, sortable by any column, scrolled to the selection. A Neuron skeleton shows its
+// bone IDs, short names and sensors; a generic one only its full names (elided in the
+// middle, with a tooltip, when the panel is too narrow).
 class BoneTable {
  public:
   BoneTable() { rows_.reserve(512); }
   void draw(PanelContext& ctx);
   void reveal_selection() { scroll_to_selection_ = true; }
 
+  enum class Column : std::uint8_t { Row, Id, Name, Short, Sensor, Health, Rotation, Position };
+  static constexpr int kMaxColumns = 12;
   // The columns for one avatar's skeleton (worked out every frame without allocating).
   struct Shape {
+    bool neuron = true;      // bone IDs, short names, sensor IDs
     bool one_order = false;  // every joint rotates in one order: named rotation columns
     char rotation_header[3][16] = {};
+    char position_header[3][24] = {};
     bool any_position = false;
     bool health = false;  // live data: a health column beside the sensor ID
-    int first_value = 5;  // the first rotation column
-    int columns = 8;
-    bool metres = false;
+    int columns = 0;
+    Column kind[kMaxColumns] = {};
+    int axis[kMaxColumns] = {};  // rotation / position columns: which of the three
+    int rotation_decimals = 2, position_decimals = 2;
+    float position_factor = 1.0f;  // data units -> the units shown
   };
 
  private:
   void collect_rows(const Avatar& av);
   void sort_rows(const Avatar& av, const Shape& shape);
   void draw_rows(PanelContext& ctx, const Avatar& av, int avatar_index, const Shape& shape);
+  void setup_columns(const Avatar& av, const Shape& shape, float room);
 
   ImGuiTextFilter filter_;
   std::vector<int> rows_;  // display order: row indices (sorted)
   bool scroll_to_selection_ = false;
+  float name_width_ = -1.0f;  // generic skeletons: the name column's width last set
 };
 
 // The status line along the bottom: source, frame, timing, camera, labels, selection.
@@ -108,21 +123,36 @@ class CurvesPanel {
   int curves_joint_ = -1;
 };
 
-// File > Open: a path field and a small folder browser.
+// File > Open: a path field (focused when the dialog opens) and a small folder browser,
+// driven by the mouse or the keyboard: Up/Down move through the folder, Enter opens the
+// highlighted entry (or the path typed: a folder opens in the browser, a file opens),
+// Backspace goes to the parent folder (in the list, or from an empty path field), Esc closes.
 class OpenDialog {
  public:
   void request() { requested_ = true; }
   void draw(PanelContext& ctx);
+  const std::string& folder() const { return dir_; }  // the folder shown
+  void set_folder(std::string dir) { dir_ = std::move(dir); }
 
  private:
   void refresh();
   void draw_browser(PanelContext& ctx);
+  void handle_keys(PanelContext& ctx, bool path_was_empty, bool submitted);
+  void submit_typed(PanelContext& ctx);  // Enter in the path field, or the Open button
+  void activate(PanelContext& ctx, std::size_t entry);  // a folder opens, a file is asked for
+  void go_to(std::string dir, const std::string& highlight_name = {});
+  void open_file(PanelContext& ctx, const std::string& path);
 
   bool requested_ = false;
   char path_buffer_[1024] = "";
   std::string dir_;
   std::vector<std::pair<std::string, bool>> entries_;  // name, is a directory
   std::string error_;
+  int highlight_ = -1;        // the entry the keyboard is on, -1: none
+  bool focus_path_ = false;   // put the keyboard in the path field next frame
+  bool path_active_ = false;  // the path field has the keyboard
+  bool scroll_to_highlight_ = false;
+  bool close_ = false;
 };
 
 // File > Export: a screenshot or a CSV table.
@@ -145,14 +175,17 @@ class FileMenu {
   void draw_menu_bar(PanelContext& ctx);
   void draw_popups(PanelContext& ctx);
   void request_open() { open_.request(); }
+  OpenDialog& open_dialog() { return open_; }
 
  private:
   void draw_error(PanelContext& ctx);
+  void draw_cut_short(PanelContext& ctx);
   static void draw_loading(PanelContext& ctx);
 
   OpenDialog open_;
   ExportDialog export_;
   int shown_error_serial_ = 0;
+  int shown_cut_short_serial_ = 0;
 };
 
 }  // namespace mocap::viewer

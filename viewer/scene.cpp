@@ -104,8 +104,29 @@ void Avatar::set_skeleton(Skeleton s) {
   alerts.assign(skeleton.joints.size(), JointAlert::None);
   values.clear();
   values.reserve(skeleton.values_per_frame);
-  evaluate_pose(skeleton, {}, pose);
+  if (neuron) unit_scale = 1.0f;  // a Neuron skeleton is in centimetres
+  size_from_rest_pose();
+}
 
+void Avatar::set_unit_scale(float centimetres_per_unit) {
+  if (neuron) centimetres_per_unit = 1.0f;  // whatever the setting for generic files says
+  if (!(centimetres_per_unit > 0.0f) || centimetres_per_unit == unit_scale) return;
+  unit_scale = centimetres_per_unit;
+  size_from_rest_pose();
+  evaluate(values);
+}
+
+// Uniform scale commutes with every rotation, so scaling each global translation is the
+// same as scaling every OFFSET and position channel before the forward kinematics.
+void Avatar::evaluate(std::span<const float> frame) {
+  evaluate_pose(skeleton, frame, pose);
+  if (unit_scale == 1.0f) return;
+  for (glm::mat4& m : pose.joint_global) m[3] = glm::vec4(glm::vec3(m[3]) * unit_scale, 1.0f);
+  for (glm::vec3& p : pose.end_site_position) p *= unit_scale;
+}
+
+void Avatar::size_from_rest_pose() {
+  evaluate({});
   // Size from the rest pose: its largest extent, then joint spheres a little thicker than the
   // thinnest bone that meets them, so finger joints stay finger-sized next to a thick forearm.
   glm::vec3 lo(1e30f), hi(-1e30f);
@@ -124,7 +145,7 @@ void Avatar::set_skeleton(Skeleton s) {
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const int p = skeleton.joints[j].parent;
     if (p < 0 || joints[j].hidden || joints[static_cast<std::size_t>(p)].hidden) continue;
-    const float len = glm::length(skeleton.joints[j].offset);
+    const float len = glm::length(skeleton.joints[j].offset) * unit_scale;
     if (len < scale * 1e-4f) continue;
     const float r = bone_radius(len);
     thinnest[j] = std::min(thinnest[j], r);
@@ -138,7 +159,8 @@ void Avatar::set_skeleton(Skeleton s) {
     const int p = skeleton.joints[j].parent;
     if (p >= 0 && !joints[static_cast<std::size_t>(p)].hidden)
       joint_radius[j] =
-          std::max(joint_radius[j], 0.36f * bone_radius(glm::length(skeleton.joints[j].offset)));
+          std::max(joint_radius[j],
+                   0.36f * bone_radius(glm::length(skeleton.joints[j].offset) * unit_scale));
   }
 }
 
@@ -153,12 +175,21 @@ void Avatar::set_values(std::span<const float> frame) {
     return;
   }
   values.assign(frame.begin(), frame.end());  // capacity reserved in set_skeleton
-  evaluate_pose(skeleton, values, pose);
+  evaluate(values);
+}
+
+void Avatar::set_values(std::span<const float> frame, std::span<const float> posed) {
+  if (frame.size() != skeleton.values_per_frame || posed.size() != frame.size()) {
+    set_rest_pose();
+    return;
+  }
+  values.assign(frame.begin(), frame.end());
+  evaluate(posed);
 }
 
 void Avatar::set_rest_pose() {
   values.clear();
-  evaluate_pose(skeleton, {}, pose);
+  evaluate({});
 }
 
 std::size_t Avatar::row_count() const {

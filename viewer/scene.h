@@ -57,17 +57,30 @@ struct Avatar {
   std::vector<JointAlert> alerts;
   bool health_checked = false;
   // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
-  float scale = 170.0f;                   // largest extent of the rest pose (data units)
+  float scale = 170.0f;                   // largest extent of the rest pose (centimetres)
+  // Centimetres per unit of the data: 1 for a Neuron skeleton and centimetre files, 2.54 for
+  // a generic file in inches, 100 in metres. The pose is in centimetres (the grid's units);
+  // `values` stay as in the file.
+  float unit_scale = 1.0f;
+  // Resizes and re-poses the avatar; a Neuron skeleton stays at 1 whatever is asked.
+  void set_unit_scale(float centimetres_per_unit);
   std::vector<float> joint_radius;        // sphere radius of every joint
   float bone_radius(float length) const;  // radius of a bone this long (floor and cap)
 
   void set_skeleton(Skeleton s);
   void set_values(std::span<const float> frame);  // copies, then evaluates the pose
+  // `frame` kept as the values (the bone table shows them: the file's frame the clock
+  // stands on), the pose evaluated from `posed` (between two frames, root in place).
+  void set_values(std::span<const float> frame, std::span<const float> posed);
   void set_rest_pose();
   // The table rows: for a Neuron skeleton its 59 bones in stream order, else every joint.
   std::size_t row_count() const;
   int joint_of_row(std::size_t row) const;
   glm::vec3 joint_position(std::size_t j) const { return pose.joint_position(j) + offset; }
+
+ private:
+  void evaluate(std::span<const float> frame);  // the pose, scaled to centimetres
+  void size_from_rest_pose();
 };
 
 enum class OverlayMode : std::uint8_t { None, Sensor, Id, Name };
@@ -89,6 +102,12 @@ struct FileView {
   std::string error;     // a failed open ("file:line:col: ..."): shown once in a popup
   std::string message;   // "wrote x.csv", "cannot write ...": shown in the status line
   int error_serial = 0;  // bumped by the app on every new error, so the popup opens once each
+  // A file cut short (a recording whose writer died), from any entry point: what is wrong
+  // and how many frames are readable. The viewer asks whether to open them
+  // (UiRequests::open_cut_short); a new one bumps the serial.
+  std::string cut_short;
+  std::size_t cut_short_frames = 0;
+  int cut_short_serial = 0;
 };
 
 // A fading trail behind one joint (stream/trail.h); joint -1: off.

@@ -73,6 +73,11 @@ class Viewer {
   // Writes the next frame (as shown, panels included) to a PNG through write_png, before it
   // is presented (File > Export > Screenshot, F12). The outcome is in last_message().
   void request_screenshot(std::string path) { pending_screenshot_ = std::move(path); }
+  // File > Open on `folder` (as Ctrl+O does, from the folder given).
+  void open_file_dialog(std::string folder) {
+    file_menu_.open_dialog().set_folder(std::move(folder));
+    file_menu_.request_open();
+  }
   const std::string& last_message() const { return message_; }
 
  private:

@@ -15,6 +15,11 @@
 namespace mocap::viewer {
 
 enum class Units : std::uint8_t { Centimetres, Metres };
+// What a generic (non-Neuron) file's lengths are in; a Neuron file is in centimetres.
+enum class FileUnits : std::uint8_t { Centimetres, Metres, Inches };
+constexpr float centimetres_per(FileUnits u) {
+  return u == FileUnits::Metres ? 100.0f : u == FileUnits::Inches ? 2.54f : 1.0f;
+}
 
 struct PanelSet {
   bool connection = false, settings = false, bones = false, status = false, help = false;
@@ -28,6 +33,8 @@ struct ViewerSettings {
   EulerOrder order = EulerOrder::YXZ;
   NeuronVariant variant = NeuronVariant::AxisNeuron;
   Units units = Units::Centimetres;
+  FileUnits file_units = FileUnits::Centimetres;  // generic files: the units they are in
+  int decimals = 2;  // bone table: digits after the point (degrees, cm; metres get 2 more)
   OverlayMode overlay = OverlayMode::None;
   bool overlay_body = true, overlay_hands = true;
   PanelSet panels;
@@ -110,6 +117,7 @@ struct UiRequests {
   // Files: File > Open / Recent, a file dropped on the window.
   std::optional<std::string> open_path;
   bool cancel_load = false;
+  std::optional<bool> open_cut_short;  // a file cut short: true opens its readable frames
   struct CsvExport {
     std::string path;
     bool whole_clip = false;  // else the current frame

@@ -111,7 +111,8 @@ TEST_CASE("PlaybackSource: start options, clock, requests and interpolation on a
   CHECK_FALSE(p.clock().loop());
   CHECK(p.interpolation == InterpolationMode::Linear);
 
-  // Linear: half way between two frames, avatar 0 shows exactly interpolate_frame's values.
+  // Linear: half way between two frames, avatar 0 is posed exactly from interpolate_frame's
+  // values, while its values (the bone table's) stay the file's frame the clock stands on.
   p.clock().seek_frame(10);
   p.clock().set_speed(1.0);
   p.clock().play();
@@ -123,23 +124,35 @@ TEST_CASE("PlaybackSource: start options, clock, requests and interpolation on a
   std::vector<float> expected(clip.skeleton.values_per_frame);
   interpolate_frame(clip.skeleton, clip.frame(10), clip.frame(11), 0.5f, InterpolationMode::Linear,
                     expected);
-  CHECK(av.values == expected);
-  // Differs from both neighbours somewhere (the demo moves every frame).
-  CHECK(av.values != std::vector<float>(clip.frame(10).begin(), clip.frame(10).end()));
-  // Nearest at 0.5 shows frame 11.
+  const std::vector<float> frame10(clip.frame(10).begin(), clip.frame(10).end());
+  CHECK(av.values == frame10);
+  auto posed_from = [&](std::span<const float> values) {
+    Pose pose(clip.skeleton);
+    evaluate_pose(clip.skeleton, values, pose);
+    return pose;
+  };
+  auto same_pose = [&](const Pose& pose) {
+    for (std::size_t j = 0; j < clip.skeleton.joints.size(); ++j)
+      if (av.pose.joint_global[j] != pose.joint_global[j]) return false;
+    return true;
+  };
+  CHECK(same_pose(posed_from(expected)));
+  // The blend differs from both neighbours somewhere (the demo moves every frame).
+  CHECK_FALSE(same_pose(posed_from(frame10)));
+  // Nearest at 0.5 draws frame 11.
   p.interpolation = InterpolationMode::Nearest;
   p.update_avatar(av);
-  CHECK(av.values == std::vector<float>(clip.frame(11).begin(), clip.frame(11).end()));
+  CHECK(same_pose(posed_from(clip.frame(11))));
+  CHECK(av.values == frame10);
 
-  // Root in place: the hips' X and Z position channels are 0, the height kept.
+  // Root in place: the hips drawn at X = Z = 0, the height kept; the values as in the file.
   r = {};
   r.root_in_place = true;
   CHECK(p.apply(r));
   p.update_avatar(av);
-  CHECK(av.values[0] == 0.0f);
-  CHECK(av.values[2] == 0.0f);
-  CHECK(av.values[1] == clip.frame(11)[1]);
   CHECK(av.joint_position(0).x == doctest::Approx(0.0f));
+  CHECK(av.joint_position(0).z == doctest::Approx(0.0f));
+  CHECK(av.values == frame10);
 
   // Not looping: playing past the out frame stops there, paused.
   p.clock().seek_frame(470);

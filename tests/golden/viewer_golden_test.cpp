@@ -152,6 +152,15 @@ TEST_CASE("generic (non-Neuron) mixamo file with joint names") {
   CHECK(c.right_in_left_half > c.right_in_right_half);
 }
 
+TEST_CASE("bone table of a generic file: full names, no sensor column, fixed point") {
+  if (!mocap::test::have_shared_data()) return;
+  golden("generic_bones_table", "--size 1280x720 --panels bones,settings --frame 30 " +
+                                    shared_file("generic-mixamo-55j-zyx.bvh"));
+  // Narrow: the names elided in the middle, both ends kept.
+  golden("generic_bones_narrow",
+         "--size 800x450 --panels bones --frame 30 " + shared_file("generic-mixamo-55j-zyx.bvh"));
+}
+
 TEST_CASE("screenshots are deterministic: the same command gives the same bytes") {
   const auto a = output_dir() / "determinism_a.png", b = output_dir() / "determinism_b.png";
   const std::string args = " --size 320x180 --panels all --overlay sensor";

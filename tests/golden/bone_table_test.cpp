@@ -1,0 +1,197 @@
+// The bone table reads right: a paused take shows its frame's values exactly as the file
+// writes them (not a blend under the frame's number), fixed point at the chosen precision;
+// a generic file's lengths in the units the setting says; and the table, the Open dialog and
+// the cut-short question as golden images (OSMesa, in process and through the binary).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/playback_source.h"
+#include "image_compare.h"
+#include "stream/bvh/bvh_reader.h"
+#include "test_support.h"
+#include "viewer/number_format.h"
+#include "viewer/render_backend.h"
+#include "viewer/viewer.h"
+
+using namespace mocap;
+using mocap::test::output_dir;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path shared_bvh(const char* name) {
+  return mocap::test::shared_data_dir() / "bvh" / name;
+}
+
+// The whitespace-separated values of motion line `frame` of a .bvh file, as written.
+std::vector<std::string> file_tokens(const fs::path& path, std::size_t frame) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  while (std::getline(in, line) && line.rfind("Frame Time", 0) != 0) {
+  }
+  for (std::size_t f = 0; f <= frame && std::getline(in, line); ++f) {
+  }
+  std::istringstream words(line);
+  std::vector<std::string> out;
+  for (std::string w; words >> w;) out.push_back(w);
+  return out;
+}
+
+std::string fixed(float v, int decimals) {
+  char buf[viewer::kFixedTextSize];
+  return std::string(viewer::format_fixed(v, decimals, buf));
+}
+
+struct Take {
+  viewer::Scene scene;
+  app::PlaybackSource playback;
+  explicit Take(const fs::path& path) {
+    app::install_clip(scene, playback, read_bvh_file(path), path.string());
+  }
+  viewer::Avatar& avatar() { return scene.avatars[0]; }
+};
+
+}  // namespace
+
+TEST_CASE("paused on a frame, the table shows that frame exactly as the file writes it") {
+  if (!mocap::test::have_shared_data()) return;
+  const fs::path path = shared_bvh("pn-354-209f.bvh");  // values written with 2 decimals
+  Take t(path);
+  const Clip& clip = t.playback.clip();
+  REQUIRE(clip.frame_count == 209);
+  // Playing, the clock stops between frames 150 and 151; Space pauses there.
+  t.playback.clock().seek_frame(150);
+  t.playback.clock().play();
+  t.playback.advance(0.4 * clip.frame_time);
+  REQUIRE(t.playback.clock().fraction() > 0.3);
+  t.playback.update_avatar(t.avatar());
+  // While playing: the frame the clock stands on (the status line's), not the blend.
+  CHECK(t.avatar().values == std::vector<float>(clip.frame(150).begin(), clip.frame(150).end()));
+  viewer::UiRequests pause;
+  pause.toggle_pause = true;
+  t.playback.apply(pause);
+  CHECK_FALSE(t.playback.clock().playing());
+  CHECK(t.playback.clock().position() == 150.0);  // on the frame it names
+  t.playback.update_avatar(t.avatar());
+  t.playback.describe(t.scene);
+  CHECK(t.scene.playback.frame == 150);
+  // Every value's text at the default precision is the file's own text.
+  const std::vector<std::string> tokens = file_tokens(path, 150);
+  REQUIRE(tokens.size() == clip.skeleton.values_per_frame);
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    const std::string shown = fixed(t.avatar().values[k], viewer::ViewerSettings{}.decimals);
+    const std::string written = tokens[k] == "-0.00" ? "0.00" : tokens[k];
+    CHECK_MESSAGE(shown == written, "value " << k << ": table " << shown << ", file " << tokens[k]);
+    same += shown == written;
+  }
+  CHECK(same == tokens.size());
+  // And the pose is that frame's.
+  Pose pose(clip.skeleton);
+  evaluate_pose(clip.skeleton, clip.frame(150), pose);
+  for (std::size_t j = 0; j < clip.skeleton.joints.size(); ++j)
+    REQUIRE(t.avatar().pose.joint_global[j] == pose.joint_global[j]);
+}
+
+TEST_CASE("--time between two frames, paused: on the frame it names") {
+  Take t(mocap::test::source_dir() / "assets" / "demo.bvh");
+  app::ViewerOptions o;
+  o.time = 1.2345;
+  o.pause = true;
+  std::string error;
+  REQUIRE(app::apply_start_options(t.playback, o, false, error));
+  CHECK(t.playback.clock().fraction() == 0.0);
+  CHECK(t.playback.clock().frame() == 74);  // 1.2345 s at 60 fps
+}
+
+TEST_CASE("a generic file's units: inches and metres drawn at their real size") {
+  if (!mocap::test::have_shared_data()) return;
+  Take t(shared_bvh("generic-zxy-19j-crlf.bvh"));
+  viewer::Avatar& av = t.avatar();
+  REQUIRE_FALSE(av.neuron);
+  t.playback.clock().seek_frame(100);
+  t.playback.update_avatar(av);
+  std::vector<glm::vec3> cm;
+  for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j) cm.push_back(av.joint_position(j));
+  const float height = av.scale;
+  const std::vector<float> values = av.values;
+  av.set_unit_scale(viewer::centimetres_per(viewer::FileUnits::Inches));
+  t.playback.update_avatar(av);
+  for (std::size_t j = 0; j < cm.size(); ++j) {
+    CHECK(av.joint_position(j).x == doctest::Approx(cm[j].x * 2.54f).epsilon(1e-4));
+    CHECK(av.joint_position(j).y == doctest::Approx(cm[j].y * 2.54f).epsilon(1e-4));
+    CHECK(av.joint_position(j).z == doctest::Approx(cm[j].z * 2.54f).epsilon(1e-4));
+  }
+  CHECK(av.scale == doctest::Approx(height * 2.54f));
+  CHECK(av.values == values);  // the table still shows the file's numbers
+  av.set_unit_scale(viewer::centimetres_per(viewer::FileUnits::Metres));
+  CHECK(av.scale == doctest::Approx(height * 100.0f));
+  // A Neuron skeleton is in centimetres whatever the setting for generic files says.
+  Take neuron(mocap::test::source_dir() / "assets" / "demo.bvh");
+  neuron.avatar().set_unit_scale(2.54f);
+  CHECK(neuron.avatar().unit_scale == 1.0f);
+}
+
+namespace {
+
+struct Screen {
+  std::unique_ptr<viewer::RenderBackend> backend;
+  std::unique_ptr<viewer::Viewer> view;
+  viewer::Scene scene;
+  viewer::ConnectionView connection;
+  Screen(int w, int h, const char* panels) {
+    std::string error;
+    backend = viewer::make_offscreen_backend(w, h, error);
+    REQUIRE_MESSAGE(backend, error);
+    viewer::ViewerSettings settings;
+    settings.deterministic = true;
+    REQUIRE(viewer::parse_panels(panels, settings.panels, error));
+    view = std::make_unique<viewer::Viewer>(*backend, settings);
+    REQUIRE_MESSAGE(view->init(error), error);
+    scene.avatars.emplace_back();
+    scene.avatars.back().set_skeleton(neuron_skeleton({}));
+  }
+  // Three frames (ImGui settles on the second), the last one checked against its baseline.
+  void golden(const std::string& name) {
+    for (int i = 0; i < 3; ++i) view->frame(scene, connection, 1.0f / 60.0f);
+    std::vector<unsigned char> rgba;
+    glm::ivec2 size;
+    view->read_pixels(rgba, size);
+    const fs::path png = output_dir() / (name + ".png");
+    std::string error;
+    REQUIRE_MESSAGE(viewer::write_png(png, rgba, size, error), error);
+    mocap::test::check_golden(name, png);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the Open dialog: a folder's subfolders then its .bvh files, the path field ready") {
+  // A fixed path: the dialog prints the folder it shows, and the image must not depend on
+  // where the build tree is.
+  const fs::path folder = "/tmp/mocap-viewer-open-dialog-golden";
+  fs::create_directories(folder / "takes 2026");
+  fs::create_directories(folder / "calibration");
+  fs::create_directories(folder / ".hidden");
+  for (const char* name : {"boxing.bvh", "wave-right-hand.bvh", "notes.txt", "T-pose.BVH"})
+    std::ofstream(folder / name) << "HIERARCHY\n";
+  Screen s(800, 500, "status,menu");
+  s.view->open_file_dialog(folder.string());
+  s.golden("open_dialog");
+}
+
+TEST_CASE("a file cut short asks whether to open its readable frames") {
+  Screen s(800, 500, "status,menu");
+  s.scene.file.cut_short =
+      "/takes/session-3.bvh: dropped a partial last line 1041 (147 of 354 values)\n"
+      "/takes/session-3.bvh: the file ends after 1033 of 1034 declared frames\n";
+  s.scene.file.cut_short_frames = 1033;
+  s.scene.file.cut_short_serial = 1;
+  s.golden("cut_short_question");
+}
