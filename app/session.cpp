@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/session_settings.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
 
@@ -68,8 +67,8 @@ void show_tpose(viewer::Scene& scene, const viewer::ViewerSettings& s) {
 
 }  // namespace
 
-Session::Session(std::optional<std::filesystem::path> settings_path, Settings user)
-    : settings_path_(std::move(settings_path)), user_(std::move(user)) {
+Session::Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options)
+    : settings_path_(std::move(settings_path)), options_(std::move(options)) {
   scene_.avatars.emplace_back();
 }
 
@@ -77,7 +76,6 @@ int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& se
   start_options_ = o;
   scene_.avatars[0].name = "T-pose";
   show_tpose(scene_, settings);
-  settings.recent_files = user_.recent_files;
   scene_.trail.trail.set_length(o.trail_seconds);
   std::string problem;
   if (o.file.empty()) {
@@ -142,7 +140,11 @@ int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& se
     record.record_path = o.record;
     live_->handle(record, settings);
   }
-  apply_settings_to_connection(user_, connection_);
+  // The Connection panel's fields (settings.ini's host, port, protocol).
+  connection_.host = options_.host;
+  connection_.port = options_.port;
+  connection_.udp = options_.protocol == Transport::Udp;
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
   return 0;
@@ -205,6 +207,7 @@ bool Session::receive_file(std::optional<Clip> clip, const std::string& error,
     return false;
   }
   install_file(std::move(*clip), path, settings);
+  if (!from_command_line) scene_.file.message = "opened " + path;
   return true;
 }
 
@@ -212,9 +215,8 @@ void Session::install_file(Clip clip, const std::string& path, viewer::ViewerSet
   install_clip(scene_, playback_, std::move(clip), path);
   apply_file_units(settings);
   if (live_) live_->release_scene();  // the file now drives the scene
-  add_recent_file(user_, std::filesystem::absolute(path).string());
-  settings.recent_files = user_.recent_files;
-  scene_.file.message = "opened " + path;
+  add_recent_file(settings.recent_files, std::filesystem::absolute(path).string());
+  reframe_ = true;  // a new file: frame its actor in the view
   if (scene_.trail.joint >= 0) playback_.prime_trail(scene_);
 }
 
@@ -235,6 +237,7 @@ void Session::answer_cut_short(bool open, viewer::ViewerSettings& settings) {
   }
   install_file(std::move(file.clip), file.path, settings);
   if (!file.from_command_line) {
+    scene_.file.message = "opened " + file.path;
     playback_.clock().play();
     return;
   }
@@ -257,17 +260,20 @@ bool Session::update(double dt, viewer::ViewerSettings& settings) {
   finish_background_load(settings);
   step_playback(dt);
   const bool rescaled = apply_file_units(settings);  // another size: frame it again
-  if (!live_) return rescaled;
   // New live frames: the curves and the trail follow them (at their receive time).
-  if (live_->update(scene_, settings, connection_) > 0)
+  if (live_ && live_->update(scene_, settings, connection_) > 0)
     scene_.record_live_samples(static_cast<double>(steady_now_ns()) * 1e-9);
-  // More avatars (or another arrangement): frame them all again.
-  if (scene_.avatars.size() == framed_avatars_ &&
-      settings.avatars_side_by_side == framed_side_by_side_)
-    return rescaled;
+  // A new actor (a file, the live stream taking over, avatars coming or going, another
+  // arrangement): frame them all again, so none starts off screen.
+  const bool changed = rescaled || reframe_ || scene_.source != framed_source_ ||
+                       scene_.avatars.size() != framed_avatars_ ||
+                       settings.avatars_side_by_side != framed_side_by_side_;
+  if (!changed) return false;
+  reframe_ = false;
+  framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;
-  return rescaled || framed_avatars_ > 1;
+  return true;
 }
 
 void Session::start_open(const std::string& path) {
@@ -308,7 +314,18 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
 
 void Session::save(const viewer::ViewerSettings& settings) const {
   if (!settings_path_) return;
-  const Settings saved = settings_from_session(user_, settings, playback_, connection_);
+  // What the session ended with, into the persisted rows of the options.
+  ViewerOptions saved = options_;
+  saved.view = settings;
+  saved.panels = viewer::panels_to_list(settings.panels);
+  saved.speed = playback_.clock().speed();
+  saved.loop = playback_.clock().loop();
+  saved.interp = playback_.interpolation;
+  if (saved.view.recent_files.size() > kMaxRecentFiles)
+    saved.view.recent_files.resize(kMaxRecentFiles);
+  if (!connection_.host.empty()) saved.host = connection_.host;
+  if (connection_.port >= 1 && connection_.port <= 65535) saved.port = connection_.port;
+  saved.protocol = connection_.udp ? Transport::Udp : Transport::Tcp;
   if (std::string save_error; !save_settings(saved, *settings_path_, &save_error))
     std::fprintf(stderr, "mocap-viewer: %s\n", save_error.c_str());
 }

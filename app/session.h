@@ -21,8 +21,8 @@ namespace mocap::app {
 class Session {
  public:
   // `settings_path`: the settings.ini this run reads and saves (none for screenshots);
-  // `user` its contents.
-  Session(std::optional<std::filesystem::path> settings_path, Settings user);
+  // `options` the run's options, settings.ini already read under the command line.
+  Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options);
 
   // Avatar 0 from FILE (or the Neuron T-pose), the start options, --select and --trail.
   // Returns 0, or the exit code after printing the error. In a window a file that cannot be
@@ -34,8 +34,8 @@ class Session {
   int start_live(const ViewerOptions& o, const viewer::ViewerSettings& settings);
 
   // One frame before the viewer draws: a finished background open, file playback, new live
-  // frames. True when the camera should frame the scene again (avatars came or went, or
-  // their arrangement changed).
+  // frames. True when the camera should frame the scene again (a file opened, the live
+  // stream took over, avatars came or went, their arrangement changed).
   bool update(double dt, viewer::ViewerSettings& settings);
   // What the viewer asked for this frame: connection, playback, files, exports, trail.
   void apply(const viewer::UiRequests& req, viewer::ViewerSettings& settings);
@@ -69,7 +69,7 @@ class Session {
   bool apply_file_units(const viewer::ViewerSettings& settings);
 
   std::optional<std::filesystem::path> settings_path_;
-  Settings user_;
+  ViewerOptions options_;  // saved on exit with what the session ended with
   viewer::Scene scene_;
   viewer::ConnectionView connection_;  // without a live source: shows "disconnected"
   PlaybackSource playback_;
@@ -83,6 +83,8 @@ class Session {
   };
   std::optional<PendingFile> pending_;
   ViewerOptions start_options_;  // the command line: its file's start state, if it waits
+  std::string framed_source_;
+  bool reframe_ = false;
   std::size_t framed_avatars_ = 1;
   bool framed_side_by_side_ = true;
 };

@@ -46,7 +46,7 @@ fs::path bad_file() {
 }
 
 struct WindowSession {
-  app::Session session{std::nullopt, Settings{}};
+  app::Session session{std::nullopt, app::ViewerOptions{}};
   viewer::ViewerSettings settings;
   app::ViewerOptions options;  // a window: no --screenshot
 

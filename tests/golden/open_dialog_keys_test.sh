@@ -33,14 +33,11 @@ trap cleanup EXIT
 export DISPLAY=$display
 for _ in $(seq 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.1; done
 
-# A key held over several frames and then time to act on it, so it counts even at the few
-# frames a second of software rendering on a loaded machine.
+# A short tap, as a person types (the viewer's input queue counts a tap shorter than a
+# frame), then time for the frames to act on it on a loaded machine.
 press() {
-  xdotool keydown "$@"
-  sleep 0.6
-  local keys=("$@")
-  for ((i = ${#keys[@]} - 1; i >= 0; i--)); do xdotool keyup "${keys[i]}"; done
-  sleep 1
+  xdotool key "$1"
+  sleep 0.8
 }
 
 cd "$dir"
@@ -51,7 +48,7 @@ for _ in $(seq 100); do xdotool search --name mocap-viewer > /dev/null 2>&1 && b
 sleep 4                                 # the first frames (shader compile, a loaded machine)
 xdotool mousemove 1000 120 click 1      # no window manager: a click gives the window the keys
 sleep 0.5
-press ctrl o                            # the dialog, the keys in its path field
+press ctrl+o                           # the dialog, the keys in its path field
 sleep 1
 xdotool type --delay 120 "$dir/takes"
 sleep 1
@@ -63,7 +60,7 @@ press BackSpace                         # back to takes/, on inner/
 press Down                              # a.bvh
 press Return                            # opens it
 sleep 3
-press ctrl o
+press ctrl+o
 press Escape                            # closes the dialog
 press b                                 # the viewer has the keys again: bones on
 sleep 0.5
