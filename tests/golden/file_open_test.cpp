@@ -32,15 +32,16 @@ fs::path demo_path() {
 }
 
 // The demo clip with its last frame line cut in the middle: a recording whose writer died.
-fs::path cut_short_file() {
+// One file per test case: CTest runs the cases in parallel processes.
+fs::path cut_short_file(const std::string& name) {
   const std::string text = read_text(demo_path());
-  const fs::path path = output_dir() / "cut-short.bvh";
+  const fs::path path = output_dir() / ("cut-short-" + name + ".bvh");
   std::ofstream(path, std::ios::binary) << text.substr(0, text.size() - 300);
   return path;
 }
 
-fs::path bad_file() {
-  const fs::path path = output_dir() / "bad-header.bvh";
+fs::path bad_file(const std::string& name) {
+  const fs::path path = output_dir() / ("bad-header-" + name + ".bvh");
   std::ofstream(path, std::ios::binary) << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0\n}\n";
   return path;
 }
@@ -87,7 +88,7 @@ int run_viewer(const std::string& args, std::string& output) {
 
 TEST_CASE("a bad file on a window's command line opens the window and shows the error") {
   WindowSession w;
-  const fs::path bad = bad_file();
+  const fs::path bad = bad_file("window");
   CHECK(w.open_from_command_line(bad) == 0);  // no exit: the window opens
   const viewer::Scene& scene = w.scene();
   CHECK(scene.file.error_serial == 1);
@@ -102,7 +103,7 @@ TEST_CASE("a bad file on a window's command line opens the window and shows the 
 }
 
 TEST_CASE("a file cut short: the same warning from every entry point, opened only if asked") {
-  const fs::path cut = cut_short_file();
+  const fs::path cut = cut_short_file("entry-points");
   WindowSession cli, ui, declined;
   REQUIRE(cli.open_from_command_line(cut) == 0);
   ui.open_from_ui(cut);
@@ -136,7 +137,7 @@ TEST_CASE("a file cut short on the command line keeps its start options until it
   w.options.frame = 200;
   w.options.pause = true;
   w.options.select = "RightHand";
-  REQUIRE(w.open_from_command_line(cut_short_file()) == 0);
+  REQUIRE(w.open_from_command_line(cut_short_file("start-options")) == 0);
   CHECK(w.scene().selected_joint == -1);
   w.answer(true);
   CHECK(w.scene().playback.frame == 200);
@@ -150,12 +151,12 @@ TEST_CASE("a file cut short on the command line keeps its start options until it
 
 TEST_CASE("headless one-shot commands keep their exit codes on bad and cut-short files") {
   std::string out;
-  CHECK(run_viewer("--info '" + bad_file().string() + "'", out) == 1);
-  CHECK(out.find(bad_file().string() + ":5:1:") != std::string::npos);
+  CHECK(run_viewer("--info '" + bad_file("one-shot").string() + "'", out) == 1);
+  CHECK(out.find(bad_file("one-shot").string() + ":5:1:") != std::string::npos);
   const std::string shot = "--headless --screenshot '" + (output_dir() / "no.png").string() + "' ";
-  CHECK(run_viewer(shot + "'" + bad_file().string() + "'", out) == 1);
+  CHECK(run_viewer(shot + "'" + bad_file("one-shot").string() + "'", out) == 1);
   CHECK(out.find(":5:1:") != std::string::npos);
-  CHECK(run_viewer(shot + "'" + cut_short_file().string() + "'", out) == 1);
-  CHECK(out.find("cut-short.bvh:") != std::string::npos);
-  CHECK(run_viewer("--info '" + cut_short_file().string() + "'", out) == 1);
+  CHECK(run_viewer(shot + "'" + cut_short_file("one-shot").string() + "'", out) == 1);
+  CHECK(out.find("cut-short-one-shot.bvh:") != std::string::npos);
+  CHECK(run_viewer("--info '" + cut_short_file("one-shot").string() + "'", out) == 1);
 }
