@@ -79,6 +79,9 @@ constexpr Word<viewer::OverlayMode> kOverlayWords[] = {{viewer::OverlayMode::Sen
                                                        {viewer::OverlayMode::None, "none"}};
 constexpr Word<viewer::Units> kUnitWords[] = {{viewer::Units::Centimetres, "cm"},
                                               {viewer::Units::Metres, "m"}};
+constexpr Word<viewer::FileUnits> kFileUnitWords[] = {{viewer::FileUnits::Centimetres, "cm"},
+                                                      {viewer::FileUnits::Metres, "m"},
+                                                      {viewer::FileUnits::Inches, "in"}};
 constexpr Word<viewer::CameraPreset> kCameraWords[] = {
     {viewer::CameraPreset::Front, "front"},
     {viewer::CameraPreset::Side, "side"},
@@ -94,6 +97,9 @@ inline std::span<const Word<viewer::OverlayMode>> words(viewer::OverlayMode) {
 }
 inline std::span<const Word<viewer::Units>> words(viewer::Units) {
   return kUnitWords;
+}
+inline std::span<const Word<viewer::FileUnits>> words(viewer::FileUnits) {
+  return kFileUnitWords;
 }
 
 // --- Values as text. The domain was checked before parse_value is called. ---

@@ -104,6 +104,10 @@ namespace mocap::app {
   FIELD(every, int, 0, "--every", "", "positive", "--contact-sheet: a tile every N frames")    \
   FIELD(count, int, 0, "--count", "", "range:1..400;excludes:--every",                         \
         "--contact-sheet: K tiles evenly spaced (default 12)")                                 \
+  BOUND(file_units, file_units, "--file-units", "file_units", "choices:cm|m|in",               \
+        "the length units of a generic (non-Neuron) file: cm|m|in (default cm)")              \
+  BOUND(decimals, decimals, "--decimals", "decimals", "range:0..6",                            \
+        "bone table: digits after the point for degrees and cm (default 2; m get 2 more)")    \
   /* File playback. */                                                                         \
   FIELD(speed, double, 1.0, "--speed", "playback_speed", "range:0.1..4",                       \
         "playback speed, 0.1 .. 4 (default 1)")                                                \

@@ -3,6 +3,7 @@
 #   net/     real loopback sockets and threads          -> label net (also run under TSan)
 #   threads/ the app's threads (LiveSource, loader, demo sender), no GL -> label threads (TSan)
 #   golden/  OSMesa screenshots against PNG baselines   -> label golden
+#   viewer/  viewer/ logic without GL (number format)   -> label unit
 #   bench/   one program per benchmark, not timed tests (run by tests/run-benchmarks.sh)
 #   fuzz/    libFuzzer targets, clang with MOCAP_FUZZ=ON
 set(MOCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
@@ -58,6 +59,7 @@ if(MOCAP_BUILD_TESTS)
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_thread_tests threads threads mocap_app)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
+    mocap_test_suite(mocap_viewer_unit_tests viewer unit mocap_viewer)  # viewer/ logic, no GL
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)
