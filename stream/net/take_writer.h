@@ -110,7 +110,9 @@ class TakeWriter {
   std::uint64_t queued_bytes_ = 0;
   bool busy_ = false;  // the writer holds a block
   bool quit_ = false;
-  std::vector<TakeFileResult> results_;  // by take id
+  // By take id. A deque: open() appends on the producer thread while the writer holds a
+  // reference to another take's result (a vector would move it away under the writer).
+  std::deque<TakeFileResult> results_;
 
   std::vector<Take> takes_;  // writer thread only: one per Open processed, by take id
   std::thread thread_;

@@ -428,11 +428,13 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   loop.reset_periods();
   const long rss_start = vm_rss_kb();
   long rss_peak = rss_start;
+  std::uint64_t queued_peak = 0;  // the take writer's queue: bounded by design (>= 60 s)
   const ClientStatus at_start = loop.status();
   const auto t0 = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() - t0 < std::chrono::duration<double>(flood_s)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     rss_peak = std::max(rss_peak, vm_rss_kb());
+    queued_peak = std::max(queued_peak, loop.status().recorder.queued_bytes);
   }
   const ClientStatus at_end = loop.status();
   const double p50 = loop.period_percentile(0.5), p99 = loop.period_percentile(0.99);
@@ -482,8 +484,14 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   CHECK(end.missing_frames == 0);  // TCP back-pressure: nothing lost on the way
   CHECK(end.recorder.frames_written == end.total_frames);  // the recorder kept every frame
   CHECK(std::string(end.recorder.error.data()).empty());
-  // ASan's freed-memory quarantine and shadow grow with the traffic: a wider bound there.
-  CHECK(rss_peak - rss_start < (kSanitized ? 96 : 16) * 1024);
+  // Memory: the take writer's queue may hold up to its capacity while the disk catches up
+  // (freed blocks stay in the allocator's heap, hence twice the peak); beyond that, growth is
+  // bounded. ASan's freed-memory quarantine and shadow grow with the traffic: a wider bound.
+  MESSAGE("write queue peak " << queued_peak / 1024 << " kB of "
+                              << end.recorder.queue_capacity_bytes / 1024 << " kB");
+  CHECK(queued_peak <= end.recorder.queue_capacity_bytes);
+  CHECK(rss_peak - rss_start <
+        (kSanitized ? 96 : 16) * 1024 + 2 * static_cast<long>(queued_peak / 1024));
 
   client.stop_recording();
   REQUIRE(wait_status(
