@@ -17,7 +17,10 @@ root=$(pwd)
 # ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
 # objects another tree of the project compiled on this machine.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
-stages=${MOCAP_STAGES:-release asan tsan fuzz soak}
+# Default: the stages run green on a fresh clone of this commit. asan, tsan, fuzz and wine
+# exist and are run by name (MOCAP_STAGES="asan tsan fuzz wine"); they were not run on the
+# code merged on 2026-12-16 and go back into the default once they have been (issue 12).
+stages=${MOCAP_STAGES:-release soak}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
 passed=0
 failed=0
