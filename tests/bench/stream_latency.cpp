@@ -1,7 +1,9 @@
 // Latency over loopback at 120 Hz: from the emulator beginning to encode a frame to that
 // frame being readable from the client's triple buffer (a consumer spinning on take_frame).
-// Same-run baseline, like for like: the same frames, count and rate, the clock started at
-// the same point (before encoding), written to a bare socket and read by a blocking read().
+// Same-run baseline, like for like: the same frames and rate, the clock started at the same
+// point (before encoding, so before write()), nothing clamped, written to a bare socket and
+// read by a blocking read(); both percentiles over the same frame indices (those the
+// consumer took).
 //   bench_stream_latency [--frames N] [--rate HZ] [--format text|binary] [--spin hard|yield]
 #include <algorithm>
 #include <asio.hpp>
@@ -50,14 +52,13 @@ std::vector<double> bare_tcp_latency(const Clip& clip, WireFormat format, std::s
   acceptor.accept(reader);
   writer.set_option(asio::ip::tcp::no_delay(true));
   std::vector<std::atomic<std::int64_t>> began(frames);
-  std::vector<double> latency;
-  latency.reserve(frames);
+  std::vector<double> latency(frames, 0.0);  // by frame index
   std::thread rx([&] {
     std::vector<std::uint8_t> buf(frame_bytes);
     for (std::size_t i = 0; i < frames; ++i) {
       asio::read(reader, asio::buffer(buf));
       const std::int64_t now = steady_now_ns();
-      latency.push_back(static_cast<double>(now - began[i].load(std::memory_order_acquire)) * 1e-3);
+      latency[i] = static_cast<double>(now - began[i].load(std::memory_order_acquire)) * 1e-3;
     }
   });
   std::vector<float> values(clip.skeleton.values_per_frame);
@@ -190,11 +191,21 @@ int main(int argc, char** argv) {
       frame_bytes = std::max(frame_bytes, probe.size());
     }
   }
-  const Percentiles base = percentiles(bare_tcp_latency(clip, wf, frame_bytes, frames, rate));
+  // The baseline sends every frame too; its figures are over the same frame indices the
+  // consumer took above (a consumer that only takes the newest frame skips some when it is
+  // descheduled), so both percentiles are over the same count of the same frames.
+  const std::vector<double> bare = bare_tcp_latency(clip, wf, frame_bytes, frames, rate);
+  std::vector<double> bare_same;
+  for (std::size_t k = 0; k < frames; ++k)
+    if (taken[k] && before[k].load()) bare_same.push_back(bare[k]);
+  const Percentiles base = percentiles(bare_same);
   print_row("baseline: encode began -> bare blocking TCP read", base);
+  std::printf("  baseline over all %zu frames: p50 %.1f us, p99 %.1f us\n", frames,
+              percentiles(bare).p50, percentiles(bare).p99);
   std::printf(
-      "  ratio (encode began -> readable) / baseline, %zu frames each: p50 %.2fx, p99 %.2fx\n",
-      frames, e.p50 / base.p50, e.p99 / base.p99);
+      "  ratio (encode began -> readable) / baseline, the same %zu frames each: p50 %.2fx, p99 "
+      "%.2fx\n",
+      bare_same.size(), e.p50 / base.p50, e.p99 / base.p99);
   std::printf("  target p99 < 200 us: %s\n", e.p99 < 200.0 ? "met" : "NOT met");
   return 0;
 }

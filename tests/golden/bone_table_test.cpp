@@ -4,6 +4,7 @@
 // the cut-short question as golden images (OSMesa, in process and through the binary).
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -12,8 +13,11 @@
 #include <vector>
 
 #include "app/playback_source.h"
+#include "generated_takes.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
+#include "stream/bvh/bvh_writer.h"
+#include "stream/model/demo_clip.h"
 #include "test_support.h"
 #include "viewer/number_format.h"
 #include "viewer/render_backend.h"
@@ -25,8 +29,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path shared_bvh(const char* name) {
-  return mocap::test::shared_data_dir() / "bvh" / name;
+// A take of the demo motion written with exactly two decimals per value, as Axis Neuron
+// exports write them (the table's default precision): 240 frames at 60 Hz.
+fs::path two_decimal_take() {
+  const Clip demo = make_demo_clip(4.0, 60.0);
+  std::string text = bvh_header_text(demo.skeleton) +
+                     "Frames: " + std::to_string(demo.frame_count) + "\nFrame Time: 0.016667\n";
+  char buf[32];
+  for (std::size_t f = 0; f < demo.frame_count; ++f) {
+    for (std::size_t v = 0; v < demo.skeleton.values_per_frame; ++v) {
+      std::snprintf(buf, sizeof buf, v ? " %.2f" : "%.2f", static_cast<double>(demo.frame(f)[v]));
+      text += buf;
+    }
+    text += '\n';
+  }
+  const fs::path path = output_dir() / "table-two-decimals.bvh";
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
 }
 
 // The whitespace-separated values of motion line `frame` of a .bvh file, as written.
@@ -60,11 +79,10 @@ struct Take {
 }  // namespace
 
 TEST_CASE("paused on a frame, the table shows that frame exactly as the file writes it") {
-  if (!mocap::test::have_shared_data()) return;
-  const fs::path path = shared_bvh("pn-354-209f.bvh");  // values written with 2 decimals
+  const fs::path path = two_decimal_take();  // values written with 2 decimals
   Take t(path);
   const Clip& clip = t.playback.clip();
-  REQUIRE(clip.frame_count == 209);
+  REQUIRE(clip.frame_count == 240);
   // Playing, the clock stops between frames 150 and 151; Space pauses there.
   t.playback.clock().seek_frame(150);
   t.playback.clock().play();
@@ -111,8 +129,7 @@ TEST_CASE("--time between two frames, paused: on the frame it names") {
 }
 
 TEST_CASE("a generic file's units: inches and metres drawn at their real size") {
-  if (!mocap::test::have_shared_data()) return;
-  Take t(shared_bvh("generic-zxy-19j-crlf.bvh"));
+  Take t(mocap::test::generated_take("generic-zxy-19j-crlf").path);
   viewer::Avatar& av = t.avatar();
   REQUIRE_FALSE(av.neuron);
   t.playback.clock().seek_frame(100);

@@ -1,7 +1,8 @@
 // What a golden image means, checked apart from its baseline: every joint's 2D projection
 // (forward kinematics through the viewer's own camera) lands on a pixel of that joint's
 // colour, and the bone table's text (read back from ImGui's draw lists, glyph by glyph)
-// holds the values of the file (read by the test-side reader, tests/bvh_text_reader.h).
+// holds the values of the file (read by the test-side reader, tests/bvh_text_reader.h) in
+// the table's fixed-point format.
 #pragma once
 #include <imgui.h>
 #include <imgui_internal.h>  // the windows of the last frame (what covers the 3D view)
@@ -16,6 +17,7 @@
 
 #include "bvh_text_reader.h"
 #include "image_compare.h"
+#include "viewer/number_format.h"
 #include "viewer/render_backend.h"
 #include "viewer/scene_renderer.h"
 #include "viewer/viewer.h"
@@ -223,22 +225,22 @@ inline std::optional<std::vector<std::string>> table_values(const std::vector<st
   return std::nullopt;
 }
 
-// The shortest text that reads back as `v` (what a lossless table shows).
-inline std::string shortest_text(float v) {
-  char buf[32];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, ec == std::errc() ? end : buf);
+// `v` as the table writes it: fixed point at `decimals` (viewer/number_format.h).
+inline std::string fixed_text(float v, int decimals) {
+  char buf[viewer::kFixedTextSize];
+  return std::string(viewer::format_fixed(v, decimals, buf));
 }
 
 // The bone table (as drawn) holds, for every joint row it shows, the file's values of
-// `frame` (strtof of the file's text, /100 for positions in metres) as their shortest
-// text: rotation channels in the file's order, then X/Y/Z position. A row may be cut at the
-// panel's edge: every value shown must match, the last one shown at least as a prefix (its
-// end may be clipped), and at least the first rotation must show. At least `min_rows`
-// rows must be found, `must_show` among them.
+// `frame` (strtof of the file's text) in the table's fixed-point format: rotations at
+// `decimals`, positions in centimetres at `decimals` or in metres (x 0.01, as the table
+// scales them) at `decimals` + 2 (the same step); rotation channels in the file's order,
+// then X/Y/Z position. A row may be cut at the panel's edge: every value shown must match,
+// the last one shown at least as a prefix (its end may be clipped), and at least the first
+// rotation must show. At least `min_rows` rows must be found, `must_show` among them.
 inline void check_table_matches_file(const std::vector<std::string>& lines, const BvhText& file,
                                      std::size_t frame, bool metres, std::size_t min_rows,
-                                     const std::string& must_show) {
+                                     const std::string& must_show, int decimals = 2) {
   REQUIRE(frame < file.rows.size());
   std::size_t first = 0, rows_found = 0;
   bool shown = false;
@@ -250,9 +252,10 @@ inline void check_table_matches_file(const std::vector<std::string>& lines, cons
     for (std::size_t k = 0; k < names.size(); ++k) {
       const float v = file.rows[frame][first + k];
       if (names[k].find("rotation") != std::string::npos) {
-        want.push_back(shortest_text(v));
+        want.push_back(fixed_text(v, decimals));
       } else {
-        pos[names[k][0] - 'X'] = shortest_text(metres ? v / 100.0f : v);
+        pos[names[k][0] - 'X'] =
+            metres ? fixed_text(v * (1.0f / 100.0f), decimals + 2) : fixed_text(v, decimals);
         any_pos = true;
       }
     }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/playback_source.h"
+#include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
@@ -70,17 +71,13 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     REQUIRE(shot.exit_code == 0);
     test::check_golden(name, png);
 
-    // The same scene in-process: its view rectangle is the one printed, and every joint and
-    // end site projects inside it.
+    // The same scene in-process: its view rectangle is the one printed, every joint and end
+    // site projects inside it, and every joint not under a panel lands on its colour in the
+    // binary's image.
     std::string error;
-    auto backend = viewer::make_offscreen_backend(size.w, size.h, error);
-    REQUIRE_MESSAGE(backend, error);
     viewer::ViewerSettings settings;
     REQUIRE(viewer::parse_panels("all", settings.panels, error));
     settings.overlay = viewer::OverlayMode::Sensor;
-    settings.deterministic = true;
-    viewer::Viewer view(*backend, settings);
-    REQUIRE_MESSAGE(view.init(error), error);
     viewer::Scene scene;
     scene.avatars.emplace_back();
     app::PlaybackSource playback;
@@ -88,8 +85,11 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     playback.clock().seek_frame(60);
     playback.update_avatar(scene.avatars[0]);
     playback.describe(scene);
-    viewer::ConnectionView connection;
-    for (int i = 0; i < 3; ++i) view.frame(scene, connection, 1.0f / 60.0f);
+    scene.selected_avatar = 0;
+    scene.selected_joint = scene.avatars[0].skeleton.find("RightForeArm");
+    const auto twin = test::render_in_process(scene, settings, size.w, size.h);
+    test::check_joint_colours(twin, scene, test::load_png(png));
+    const viewer::Viewer& view = *twin.view;
     const glm::vec4 r = view.view_rect();
     CHECK(r == shot.view);
     const viewer::Avatar& av = scene.avatars[0];

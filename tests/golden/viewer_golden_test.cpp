@@ -87,15 +87,25 @@ SideCounts count_sides(const Image& img) {
 // The binary's T-pose screenshot rendered again in this process with the same settings: the
 // two images must agree (so the in-process camera is the binary's), and every joint's
 // projection must land on its colour in the binary's image.
-void check_tpose_meaning(const Image& shot, viewer::ViewerSettings settings) {
+// With panels the twin's text differs (no file name, no command line), so only its camera
+// and joints are compared: `whole_image` false.
+void check_tpose_meaning(const Image& shot, viewer::ViewerSettings settings,
+                         const char* selected = nullptr, bool whole_image = true) {
   viewer::Scene scene;
   scene.avatars.emplace_back();
   scene.avatars[0].set_skeleton(mocap::neuron_skeleton({}));
+  if (selected) {
+    scene.selected_avatar = 0;
+    scene.selected_joint = scene.avatars[0].skeleton.find(selected);
+    REQUIRE(scene.selected_joint >= 0);
+  }
   const auto twin = mocap::test::render_in_process(scene, settings, shot.width, shot.height);
-  const mocap::test::GoldenTolerance tolerance;
-  CHECK_MESSAGE(mocap::test::passes(
-                    mocap::test::compare_images(shot, twin.image, tolerance.channel), tolerance),
-                "the in-process twin renders another image than the binary");
+  if (whole_image) {
+    const mocap::test::GoldenTolerance tolerance;
+    CHECK_MESSAGE(mocap::test::passes(
+                      mocap::test::compare_images(shot, twin.image, tolerance.channel), tolerance),
+                  "the in-process twin renders another image than the binary");
+  }
   mocap::test::check_joint_colours(twin, scene, shot);
 }
 
@@ -147,41 +157,15 @@ TEST_CASE("left-hand close-up with sensor IDs") {
 }
 
 TEST_CASE("T-pose with every panel open") {
-  golden("tpose_all_panels",
-         "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
-}
-
-TEST_CASE("boxing clip, frame 60, with the bone table") {
-  if (!mocap::test::have_shared_data()) return;
-  golden("boxing_f60_bones", "--size 800x450 --frame 60 --panels bones --select RightForeArm " +
-                                 shared_file("pn-354-boxing-176f.bvh"));
-}
-
-TEST_CASE("boxing clip, frame 60, right-hand close-up with bone IDs") {
-  if (!mocap::test::have_shared_data()) return;
-  golden("boxing_f60_right_hand",
-         "--size 640x360 --frame 60 --camera right-hand --overlay id --overlay-parts hands " +
-             shared_file("pn-354-boxing-176f.bvh"));
-}
-
-TEST_CASE("generic (non-Neuron) mixamo file with joint names") {
-  if (!mocap::test::have_shared_data()) return;
-  const Image img = golden("generic_mixamo_names", "--size 640x360 --overlay name " +
-                                                       shared_file("generic-mixamo-55j-zyx.bvh"));
+  const Image img = golden("tpose_all_panels",
+                           "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
   REQUIRE(!img.empty());
-  const SideCounts c = count_sides(img);
-  // Left/Right from the joint names ("mixamorig:LeftArm"): both sides coloured, left on the right.
-  CHECK(c.left_in_right_half > c.left_in_left_half);
-  CHECK(c.right_in_left_half > c.right_in_right_half);
-}
-
-TEST_CASE("bone table of a generic file: full names, no sensor column, fixed point") {
-  if (!mocap::test::have_shared_data()) return;
-  golden("generic_bones_table", "--size 1280x720 --panels bones,settings --frame 30 " +
-                                    shared_file("generic-mixamo-55j-zyx.bvh"));
-  // Narrow: the names elided in the middle, both ends kept.
-  golden("generic_bones_narrow",
-         "--size 800x450 --panels bones --frame 30 " + shared_file("generic-mixamo-55j-zyx.bvh"));
+  viewer::ViewerSettings settings;
+  std::string error;
+  REQUIRE(viewer::parse_panels("all", settings.panels, error));
+  settings.overlay = viewer::OverlayMode::Sensor;
+  // Every joint not under a panel on its colour, the selected finger joint in the selection's.
+  check_tpose_meaning(img, settings, "LeftHandIndex2", false);
 }
 
 TEST_CASE("screenshots are deterministic: the same command gives the same bytes") {
@@ -199,7 +183,14 @@ TEST_CASE("screenshots are deterministic: the same command gives the same bytes"
 }
 
 TEST_CASE("window mode without a display says so in one line and exits 1") {
-  const RunResult r = run_viewer("", "no_display", "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  // A window start reads the user's settings.ini (a saved --demo or endpoint would change
+  // what it does): an empty configuration home, so the run depends on nothing outside it.
+  const auto home = output_dir() / "no_display_home";
+  std::filesystem::remove_all(home);
+  std::filesystem::create_directories(home);
+  const RunResult r = run_viewer("", "no_display",
+                                 "env -u DISPLAY -u WAYLAND_DISPLAY HOME='" + home.string() +
+                                     "' XDG_CONFIG_HOME='" + home.string() + "/.config' ");
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("--headless --screenshot OUT.png") != std::string::npos);
   CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
@@ -215,13 +206,13 @@ TEST_CASE("bad viewer options are clear errors") {
       "missing_file");
   CHECK(missing.exit_code == 1);
   CHECK(missing.output.find("/nonexistent.bvh") != std::string::npos);
-  if (mocap::test::have_shared_data()) {
-    const RunResult r = run_viewer(
-        "--headless --screenshot x.png --frame 9999 " + shared_file("pn-354-boxing-176f.bvh"),
-        "bad_frame");
-    CHECK(r.exit_code == 2);
-    CHECK(r.output.find("176 frames") != std::string::npos);
-  }
+  // The project's own clip (480 frames): a frame beyond it is an error naming the count.
+  const RunResult r =
+      run_viewer("--headless --screenshot x.png --frame 9999 '" +
+                     (mocap::test::source_dir() / "assets" / "demo.bvh").string() + "'",
+                 "bad_frame");
+  CHECK(r.exit_code == 2);
+  CHECK(r.output.find("480 frames") != std::string::npos);
 }
 
 TEST_CASE("the GLFW window path (under Xvfb) renders the same image as OSMesa") {
@@ -246,15 +237,50 @@ TEST_CASE("the GLFW window path (under Xvfb) renders the same image as OSMesa") 
   CHECK(mocap::test::passes(r, tolerance));
 }
 
-TEST_CASE("the window plays a clip and closes after --duration") {
+// The real recordings of ../shared/data/ (an extra layer: the T-pose, demo and generated
+// goldens cover the same views without it). One test case, so a clone without ../shared/
+// reports one skip here.
+TEST_CASE("real recordings (../shared/data): boxing and generic goldens, a window playing a clip") {
   if (!mocap::test::have_shared_data()) return;
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
-    MESSAGE("SKIPPED: xvfb-run is not installed");
-    return;
+  SUBCASE("boxing clip, frame 60, with the bone table") {
+    golden("boxing_f60_bones", "--size 800x450 --frame 60 --panels bones --select RightForeArm " +
+                                   shared_file("pn-354-boxing-176f.bvh"));
   }
-  const RunResult r =
-      run_viewer("--duration 1.5 --size 640x360 " + shared_file("pn-354-boxing-176f.bvh"),
-                 "window_play", std::string("timeout 30 ") + kXvfb);
-  INFO("window run said: " << r.output);
-  CHECK(r.exit_code == 0);
+
+  SUBCASE("boxing clip, frame 60, right-hand close-up with bone IDs") {
+    golden("boxing_f60_right_hand",
+           "--size 640x360 --frame 60 --camera right-hand --overlay id --overlay-parts hands " +
+               shared_file("pn-354-boxing-176f.bvh"));
+  }
+
+  SUBCASE("generic (non-Neuron) mixamo file with joint names") {
+    const Image img = golden("generic_mixamo_names", "--size 640x360 --overlay name " +
+                                                         shared_file("generic-mixamo-55j-zyx.bvh"));
+    REQUIRE(!img.empty());
+    const SideCounts c = count_sides(img);
+    // Left/Right from the joint names ("mixamorig:LeftArm"): both sides coloured, left on the
+    // right.
+    CHECK(c.left_in_right_half > c.left_in_left_half);
+    CHECK(c.right_in_left_half > c.right_in_right_half);
+  }
+
+  SUBCASE("bone table of a generic file: full names, no sensor column, fixed point") {
+    golden("generic_bones_table", "--size 1280x720 --panels bones,settings --frame 30 " +
+                                      shared_file("generic-mixamo-55j-zyx.bvh"));
+    // Narrow: the names elided in the middle, both ends kept.
+    golden("generic_bones_narrow",
+           "--size 800x450 --panels bones --frame 30 " + shared_file("generic-mixamo-55j-zyx.bvh"));
+  }
+
+  SUBCASE("the window plays a clip and closes after --duration") {
+    if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) {
+      MESSAGE("SKIPPED: xvfb-run is not installed");
+      return;
+    }
+    const RunResult r =
+        run_viewer("--duration 1.5 --size 640x360 " + shared_file("pn-354-boxing-176f.bvh"),
+                   "window_play", std::string("timeout 30 ") + kXvfb);
+    INFO("window run said: " << r.output);
+    CHECK(r.exit_code == 0);
+  }
 }

@@ -17,23 +17,23 @@ DEFECTS = {
           "t[static_cast<int>(axis_of(c))] += v;")]),
     "euler-extrinsic": (
         "rotation channels compose extrinsically (R = Rz*Rx*Ry for YXZ)",
-        [("stream/model/pose.cpp",
-          "r = r * axis_rotation(axis_of(c), v);",
-          "r = axis_rotation(axis_of(c), v) * r;")]),
+        [("stream/model/euler.h",
+          "void then(Axis axis, float degrees) { rotation = rotation * axis_rotation(axis, degrees); }",
+          "void then(Axis axis, float degrees) { rotation = axis_rotation(axis, degrees) * rotation; }")]),
     "recorder-drops-a-frame": (
         "the recorder silently drops the 8th frame it is given",
         [("stream/net/recorder.cpp",
-          "  append_motion_line(values, buffer_);\n",
-          "  static int seen = 0;\n  if (++seen == 8) return fd_ >= 0;\n"
-          "  append_motion_line(values, buffer_);\n")]),
+          "  if (!writer_->append(take->id, line_)) {\n",
+          "  static int seen = 0;\n  if (++seen == 8) return;\n"
+          "  if (!writer_->append(take->id, line_)) {\n")]),
     "datacount-off-by-one": (
         "the binary header's DataCount is read one short",
-        [("stream/net/frame_decoder.cpp",
+        [("stream/net/frame_decoder_binary.cpp",
           "cur.count = read_u16(h + 6);",
           "cur.count = read_u16(h + 6) - 1u;")]),
     "accept-nan": (
         "NaN and Inf values are accepted (text and binary)",
-        [("stream/net/frame_decoder.cpp",
+        [("stream/net/frame_decoder_binary.cpp",
           "exponent_all_ones |= static_cast<std::uint32_t>((bits & 0x7F800000u) == 0x7F800000u);",
           "(void)exponent_all_ones;"),
          ("stream/bvh/motion_line.cpp",
@@ -55,19 +55,19 @@ DEFECTS = {
     "table-units-wrong": (
         "the bone table's positions are divided by 100 in cm and shown raw in m",
         [("viewer/bone_table.cpp",
-          "exact(shape.metres ? v / 100.0f : v, buf)",
-          "exact(shape.metres ? v : v / 100.0f, buf)")]),
+          "shape.position_factor = av.unit_scale / (metres ? 100.0f : 1.0f);",
+          "shape.position_factor = av.unit_scale / (metres ? 1.0f : 100.0f);")]),
     "units-m-shown-for-cm": (
         "the bone table shows metres when centimetres are asked (--units m for cm)",
         [("viewer/bone_table.cpp",
-          "shape_of(av, ctx.settings.units == Units::Metres)",
-          "shape_of(av, true)")]),
+          "const bool metres = settings.units == Units::Metres;",
+          "const bool metres = true;")]),
     "finger-2-degrees": (
         "LeftHandIndex2 bends 2 degrees more about Z than its values say",
         [("stream/model/pose.cpp",
-          "  glm::mat4 m(r);\n",
-          '  if (joint.name == "LeftHandIndex2") r = r * axis_rotation(Axis::Z, 2.0f);\n'
-          "  glm::mat4 m(r);\n")]),
+          "  glm::mat4 m(r.rotation);\n",
+          '  if (joint.name == "LeftHandIndex2") r.then(Axis::Z, 2.0f);\n'
+          "  glm::mat4 m(r.rotation);\n")]),
 }
 
 

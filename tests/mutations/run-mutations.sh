@@ -32,7 +32,9 @@ build_and_test() {  # build_and_test LOG: builds the targets, runs the suite; fa
     echo "BUILD FAILED" >"$log"
     return
   fi
-  (cd "$scratch/build/release" && nice ctest -E '^soak' -j "$jobs" --timeout 600 >"$log.ctest" 2>&1)
+  # The labels of the programs built above (video and install need the whole build).
+  (cd "$scratch/build/release" && nice ctest -L '^(unit|net|threads|golden)$' -j "$jobs" \
+     --timeout 600 >"$log.ctest" 2>&1)
   sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (\(Failed\|Subprocess aborted\|Timeout\|SEGFAULT\|Exception\|Child aborted\|Not Run\))$/\1/p' \
     "$log.ctest" >"$log"
 }

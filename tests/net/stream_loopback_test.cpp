@@ -2,7 +2,12 @@
 // frame seen through the tap, in order and bit-exact, for every wire format and layout.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstring>
+#include <thread>
+#include <vector>
 
 #include "net_test_support.h"
 #include "stream/net/stream_server.h"
@@ -90,29 +95,59 @@ TEST_CASE("emulator to client: text, binary and old binary, 180/186/354/360 valu
 }
 
 TEST_CASE("paced at 240 Hz: the rate, the inter-arrival history and no late or missing frames") {
+  // The sender's timer deadlines are start + k / 240 s, so it is never early; on a loaded
+  // machine it can be late. The receive side is therefore checked against the sender's own
+  // send stamps of this run (the same-run baseline), not against the wall clock.
   const Clip clip = make_synthetic_clip(180, 120, 1.0 / 240.0);
+  constexpr std::size_t kFrames = 360;  // 1.5 s
   ServerOptions so;
   so.port = 0;
   so.format = WireFormat::BinaryCurrent;
   so.loop = true;
-  so.frames = 360;  // 1.5 s
+  so.frames = kFrames;
   so.wait_for_client = true;
+  so.close_when_done = false;  // connected after the last frame: the history stays whole
+  std::vector<std::atomic<std::int64_t>> sent(kFrames);
+  so.after_send = [&](std::uint64_t k) {
+    if (k < kFrames) sent[k].store(steady_now_ns(), std::memory_order_release);
+  };
   StreamServer server(clip, so);
   server.start();
   FrameCollector tap;
   StreamClient client(client_options(server.port(), &tap));
-  REQUIRE(server.wait_done(10.0));
-  REQUIRE(wait_until([&] { return tap.size() >= 360; }, 5.0));
+  REQUIRE(server.wait_done(30.0));
+  REQUIRE(wait_until([&] { return tap.size() >= kFrames; }, 10.0));
   const auto items = tap.items();
-  const double span_s =
-      static_cast<double>(items.back().receive_time_ns - items.front().receive_time_ns) * 1e-9;
-  CHECK(span_s == doctest::Approx(359.0 / 240.0).epsilon(0.1));
+  REQUIRE(items.size() == kFrames);
+  const auto span_of = [](std::int64_t a, std::int64_t b) {
+    return static_cast<double>(b - a) * 1e-9;
+  };
+  const double send_span_s = span_of(sent[0].load(), sent[kFrames - 1].load());
+  const double recv_span_s = span_of(items.front().receive_time_ns, items.back().receive_time_ns);
+  MESSAGE("sent over " << send_span_s << " s, received over " << recv_span_s
+                       << " s (359 / 240 = " << 359.0 / 240.0 << " s)");
+  // Paced, not as fast as possible: never ahead of the schedule (1 ms of timer slack).
+  CHECK(send_span_s >= 359.0 / 240.0 - 0.001);
+  // Each frame arrives after it was sent; the received span follows the sent one, within
+  // what a descheduled thread can add at either end.
+  CHECK(std::abs(recv_span_s - send_span_s) < 0.05 + 0.1 * send_span_s);
+  // Two status ticks (0.1 s each) after the last frame: the median is of the final history.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.arrival_count >= 300; }));
   const ClientStatus s = client.status();
-  // Loose: on a loaded machine frames arrive in pairs now and then (0 ms, then 8 ms).
-  CHECK(s.median_inter_arrival_ms > 1.0);
-  CHECK(s.median_inter_arrival_ms < 10.0);
-  MESSAGE("median inter-arrival " << s.median_inter_arrival_ms << " ms (sent every 4.17 ms)");
+  // The history's mean interval is the received span over its frames: near the sent mean.
+  double sum_ms = 0.0;
+  for (std::uint32_t i = 0; i < s.arrival_count; ++i) sum_ms += s.inter_arrival_ms[i];
+  const double mean_recv_ms = sum_ms / s.arrival_count;
+  const double mean_sent_ms = send_span_s * 1e3 / (kFrames - 1);
+  MESSAGE("inter-arrival: median " << s.median_inter_arrival_ms << " ms, mean " << mean_recv_ms
+                                   << " ms; sent every " << mean_sent_ms << " ms");
+  CHECK(mean_recv_ms == doctest::Approx(mean_sent_ms).epsilon(0.25));
+  // The median the client publishes is the median of the history it publishes with it.
+  std::vector<float> history(s.inter_arrival_ms.begin(),
+                             s.inter_arrival_ms.begin() + s.arrival_count);
+  std::nth_element(history.begin(), history.begin() + history.size() / 2, history.end());
+  CHECK(s.median_inter_arrival_ms == doctest::Approx(history[history.size() / 2]));
   CHECK(s.missing_frames == 0);
   CHECK(s.frames_per_s >= 0.0);
 }

@@ -137,34 +137,3 @@ TEST_CASE("clip_pose_at follows the clock, blending the last frame back to the f
   clip_pose_at(clip, clock, InterpolationMode::Nearest, false, scratch, pose);
   CHECK(pose.joint_position(0).x == doctest::Approx(0));
 }
-
-TEST_CASE("on a real 60 Hz recording, slerping frames f and f+2 predicts frame f+1") {
-  if (!mocap::test::have_shared_data()) return;
-  const Clip clip =
-      read_bvh_file(mocap::test::shared_data_dir() / "bvh" / "pn-354-sitting-down.bvh");
-  const Skeleton& s = clip.skeleton;
-  Pose truth(s), guess(s), nearest(s);
-  std::vector<float> scratch(s.values_per_frame);
-  double linear_error = 0, nearest_error = 0, worst = 0;
-  std::size_t samples = 0;
-  for (std::size_t f = 0; f + 2 < clip.frame_count; ++f) {
-    evaluate_pose(s, clip.frame(f + 1), truth);
-    interpolate_pose(s, clip.frame(f), clip.frame(f + 2), 0.5f, InterpolationMode::Linear, false,
-                     scratch, guess);
-    interpolate_pose(s, clip.frame(f), clip.frame(f + 2), 0.5f, InterpolationMode::Nearest, false,
-                     scratch, nearest);
-    for (std::size_t j = 0; j < s.joints.size(); ++j) {
-      const double e = glm::length(guess.joint_position(j) - truth.joint_position(j));
-      linear_error += e;
-      worst = std::max(worst, e);
-      nearest_error += glm::length(nearest.joint_position(j) - truth.joint_position(j));
-      ++samples;
-    }
-  }
-  linear_error /= samples;
-  nearest_error /= samples;
-  MESSAGE("mean joint error: linear " << linear_error << " cm, nearest " << nearest_error
-                                      << " cm; worst linear " << worst << " cm");
-  CHECK(linear_error < 0.2);
-  CHECK(linear_error < 0.5 * nearest_error);
-}

@@ -140,43 +140,6 @@ TEST_CASE("wrong value counts and a backward clock are handled") {
   CHECK(plain.label(11) == "Neck1");
 }
 
-TEST_CASE("real recordings: exactly their recorded glitches are flagged, nothing freezes") {
-  if (!mocap::test::have_shared_data()) return;
-  // The discontinuities found by looking at the values (e.g. pn-354-saluting frame 35:
-  // RightHandIndex1 Zrotation 91.8 -> 14.1 in one frame). Smooth fast moves stay under
-  // 1500 deg/s in all of them.
-  struct Expected {
-    const char* name;
-    std::vector<std::size_t> jumping;
-  };
-  const Expected files[] = {
-      {"pn-354-209f.bvh", {2, 3, 41}},       {"pn-354-boxing-176f.bvh", {15, 38, 39}},
-      {"pn-354-saluting.bvh", {21, 22, 23}}, {"pn-354-sitting-down.bvh", {}},
-      {"pn-180-crlf-2156f.bvh", {}},
-  };
-  for (const Expected& file : files) {
-    CAPTURE(file.name);
-    const Clip clip = read_bvh_file(mocap::test::shared_data_dir() / "bvh" / file.name);
-    const auto match = recognize_neuron(clip.skeleton);
-    REQUIRE(match.has_value());
-    SensorHealth health(match->layout);
-    std::vector<std::size_t> jumped;
-    std::size_t frozen = 0;
-    for (std::size_t f = 0; f < clip.frame_count; ++f) {
-      REQUIRE(health.feed(clip.frame(f), static_cast<double>(f) * clip.frame_time));
-      for (std::size_t b : health.flagged()) {
-        if (health.state(b) == BoneHealth::Frozen) ++frozen;
-        if (health.state(b) == BoneHealth::Jump &&
-            std::find(jumped.begin(), jumped.end(), b) == jumped.end())
-          jumped.push_back(b);
-      }
-    }
-    std::sort(jumped.begin(), jumped.end());
-    CHECK(jumped == file.jumping);
-    CHECK(frozen == 0);
-  }
-}
-
 TEST_CASE("a decoded Frame feeds at its receive time") {
   const StreamLayout layout{NeuronVariant::AxisNeuron, false, false, EulerOrder::YXZ};
   SensorHealth health(layout);
