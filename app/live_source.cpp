@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <thread>
 
 #include "app/demo_source.h"
@@ -148,7 +149,10 @@ void LiveScene::reset() {
 // LiveSource
 
 LiveSource::LiveSource(const LiveOptions& options)
-    : config_(options.config), live_scene_(options.health) {
+    : config_(options.config),
+      takes_dir_(options.takes_dir),
+      overwrite_(options.overwrite),
+      live_scene_(options.health) {
   if (options.demo_avatars > 0) {
     demo_ = start_demo_server(options.demo_avatars);
     config_.host = "127.0.0.1";
@@ -188,6 +192,12 @@ void LiveSource::handle(const viewer::UiRequests& req, const viewer::ViewerSetti
   if (req.record_start) {
     RecordRequest r;
     r.path = req.record_path;
+    r.overwrite = overwrite_;
+    if (r.path.empty()) {  // no name given: a new one, never an existing take's
+      std::error_code ec;
+      if (!takes_dir_.empty()) std::filesystem::create_directories(takes_dir_, ec);
+      r.path = new_take_path(takes_dir_.string(), std::time(nullptr));
+    }
     r.variant = settings.variant;
     r.order = settings.order;
     client_->start_recording(std::move(r));

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,6 +75,10 @@ struct LiveOptions {
   bool connect_on_start = false;  // --connect / --demo
   int demo_avatars = 0;           // > 0: start the in-process demo sender and connect to it
   SensorHealthOptions health;
+  // Where a take goes when the Connection panel names no file: a new timestamped name in
+  // this folder (created on the first take). Empty: the current folder.
+  std::filesystem::path takes_dir;
+  bool overwrite = false;  // --overwrite: a named take may replace an existing file
 };
 
 class LiveSource {
@@ -115,6 +120,8 @@ class LiveSource {
   std::unique_ptr<StreamServer> demo_;
   std::unique_ptr<StreamClient> client_;
   ClientConfig config_;  // what connect() uses; the panel edits it
+  std::filesystem::path takes_dir_;
+  bool overwrite_ = false;
   LiveScene live_scene_;
   AvatarRates rates_;
   bool drives_scene_ = false;

@@ -57,6 +57,9 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, bool restor
   restore = restore && o.connect.empty() && !o.demo && o.file.empty();
   options.connect_on_start = o.demo || !o.connect.empty() || restore;
   options.demo_avatars = o.demo ? o.demo_avatars : 0;
+  options.config.udp_from = o.udp_from;
+  options.takes_dir = expand_home(o.takes_dir);
+  options.overwrite = o.overwrite;
   options.health.freeze_seconds = o.health_frozen_s;
   options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
   try {
@@ -154,6 +157,7 @@ int Session::start_live(const ViewerOptions& o, const viewer::ViewerSettings& se
   connection_.host = options_.host;
   connection_.port = options_.port;
   connection_.udp = options_.protocol == Transport::Udp;
+  connection_.takes_dir = options_.takes_dir;
   framed_source_ = scene_.source;
   framed_avatars_ = scene_.avatars.size();
   framed_side_by_side_ = settings.avatars_side_by_side;

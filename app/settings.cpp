@@ -74,6 +74,18 @@ std::filesystem::path config_dir() {
   return {};
 }
 
+std::filesystem::path expand_home(const std::string& path) {
+  if (path.empty() || path[0] != '~' || (path.size() > 1 && path[1] != '/' && path[1] != '\\'))
+    return path;
+  const char* home = std::getenv("HOME");
+#ifdef _WIN32
+  if (!home || home[0] == '\0') home = std::getenv("USERPROFILE");
+#endif
+  if (!home || home[0] == '\0') return path;
+  if (path.size() <= 2) return std::filesystem::path(home);  // "~" or "~/"
+  return std::filesystem::path(home) / path.substr(2);
+}
+
 SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions& options) {
   SettingsLoad result;
   std::error_code ec;

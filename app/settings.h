@@ -23,6 +23,10 @@ inline std::filesystem::path imgui_ini_path() {
   return config_dir() / "imgui.ini";
 }
 
+// `path` with a leading "~" (alone or before a '/') replaced by the home folder ($HOME, or
+// %USERPROFILE% on Windows); unchanged when there is none or no home is known.
+std::filesystem::path expand_home(const std::string& path);
+
 struct SettingsLoad {
   std::vector<std::string> warnings;  // "settings.ini:3: unknown key 'foo'", ...
   bool found = false;                 // the file existed and was read

@@ -56,6 +56,8 @@ namespace mocap::app {
   FIELD(record, std::string, "", "--record", "", "",                                           \
         "record every received frame to OUT.bvh")                                              \
   FIELD(overwrite, bool, false, "--overwrite", "", "", "--record may replace existing files")  \
+  FIELD(takes_dir, std::string, "~/mocap-takes", "--takes-dir", "takes_dir", "nonempty",      \
+        "window: folder of new takes, each named take-DATE_TIME.bvh (default ~/mocap-takes)") \
   FIELD(udp_from, std::string, "", "--udp-from", "", "",                                       \
         "--udp: accept datagrams only from HOST (an IP address)")                               \
   FIELD(duration, double, 0.0, "--duration", "", "",                                           \

@@ -80,15 +80,20 @@ struct Progress {
   }
 };
 
-// Stops the recording and waits until the writer has closed every take.
+// Stops receiving, then the recording, and waits until the writer has closed every take.
+// Disconnecting first makes the summary's "received" count the frames that arrived while
+// the take ran, not those that came while the writer was closing it.
 ClientStatus finish_recording(StreamClient& client, bool recording) {
+  client.disconnect();
   if (recording) client.stop_recording();
   const ClientStatus* s = &client.status();
   const std::uint64_t asked_at = s->snapshot;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline) {
     s = &client.status();
-    if (s->snapshot > asked_at && !s->recorder.recording && !s->recorder.finishing) break;
+    if (s->snapshot > asked_at && s->state == ConnectionState::Idle && !s->recorder.recording &&
+        !s->recorder.finishing)
+      break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return *s;

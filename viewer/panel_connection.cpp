@@ -125,7 +125,11 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
                          s / 3600, s / 60 % 60, s % 60,
                          static_cast<unsigned long long>(c.record_frames));
   }
-  ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
+  // Empty: every take gets a new timestamped name in the takes folder (never an old one).
+  char hint[300];
+  std::snprintf(hint, sizeof hint, "new take in %s",
+                c.takes_dir.empty() ? "the current folder" : c.takes_dir.c_str());
+  ImGui::InputTextWithHint("record to", hint, record_buffer_, sizeof record_buffer_);
 }
 
 void ConnectionPanel::draw_live_state(const ConnectionView& c) {

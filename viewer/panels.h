@@ -30,7 +30,7 @@ class ConnectionPanel {
 
   char host_buffer_[128] = "127.0.0.1";
   int port_value_ = 7001;
-  char record_buffer_[256] = "recording.bvh";
+  char record_buffer_[256] = "";  // empty: a new timestamped take in the takes folder
   bool fields_loaded_ = false;
 };
 

@@ -76,6 +76,7 @@ struct ConnectionView {
   std::vector<std::string> avatars;
   bool recording = false;
   std::string record_path;
+  std::string takes_dir;  // where a take goes when "record to" is empty (as the user wrote it)
 
   // Live details, filled by the app from the client's status (app/live_source.cpp).
   std::string reason;                // the client's words: "connection refused", ...

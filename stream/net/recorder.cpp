@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 
 #include "stream/bvh/bvh_writer.h"
@@ -33,6 +34,37 @@ std::string take_path(const std::string& base, std::uint32_t avatar, std::uint32
   if (part > 1) suffix += ".part" + std::to_string(part);
   p.replace_extension();
   return p.string() + suffix + ext;
+}
+
+namespace {
+// True if `folder` holds `stem`.bvh or a file of its recording (`stem`.avatar1.bvh, ...).
+bool take_name_used(const std::filesystem::path& folder, const std::string& stem) {
+  std::error_code ec;
+  if (std::filesystem::exists(folder / (stem + ".bvh"), ec)) return true;
+  const std::string prefix = stem + ".";
+  for (std::filesystem::directory_iterator it(folder.empty() ? "." : folder, ec), end;
+       !ec && it != end; it.increment(ec))
+    if (it->path().filename().string().starts_with(prefix)) return true;
+  return false;
+}
+}  // namespace
+
+std::string new_take_path(const std::string& folder, std::time_t now) {
+  std::tm local{};
+#ifdef _WIN32
+  localtime_s(&local, &now);
+#else
+  localtime_r(&now, &local);
+#endif
+  char stamp[40];
+  std::strftime(stamp, sizeof stamp, "take-%Y-%m-%d_%H-%M-%S", &local);
+  const std::filesystem::path dir(folder);
+  for (int n = 1; n <= 1000; ++n) {
+    std::string stem = stamp;
+    if (n > 1) stem.append("-").append(std::to_string(n));
+    if (!take_name_used(dir, stem)) return (dir / (stem + ".bvh")).string();
+  }
+  return {};
 }
 
 void Recorder::RateEstimator::add(std::int64_t t_ns) {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <ctime>
 #include <memory>
 #include <optional>
 #include <span>
@@ -47,6 +48,12 @@ struct RecordRequest {
 // The file of (avatar, part): part 1 of avatar 0 is `base` itself; "take.bvh" gives
 // "take.avatar2.bvh", "take.part2.bvh", "take.avatar2.part3.bvh".
 std::string take_path(const std::string& base, std::uint32_t avatar, std::uint32_t part);
+
+// A new take's path in `folder` (the window's default): take-YYYY-MM-DD_HH-MM-SS.bvh in
+// the local time `now`, with "-2", "-3", ... appended while that name or any file of its
+// recording (take_path's ".avatar<k>" and ".part<n>" names) exists, so no take is ever
+// reused. Empty if 1000 names are taken.
+std::string new_take_path(const std::string& folder, std::time_t now);
 
 // One take file, as the status shows it. Trivially copyable.
 struct TakeStatus {

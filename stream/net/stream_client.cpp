@@ -4,8 +4,8 @@
 #include "stream/net/stream_client.h"
 
 #include <algorithm>
-#include <atomic>
 #include <asio.hpp>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -376,7 +376,7 @@ struct StreamClient::Impl final : FrameSink {
       if (ec)
         return set_state(ConnectionState::Error,
                          "--udp-from needs an IP address, not " + config.udp_from);
-      udp_only = only;
+      udp_only = plain(only);
     }
     const udp::endpoint local(address, config.port);
     udp_socket.open(local.protocol(), ec);
@@ -416,9 +416,17 @@ struct StreamClient::Impl final : FrameSink {
                                   });
   }
 
+  // An IPv4 sender on a dual-stack socket ("::") arrives as ::ffff:a.b.c.d: compared and
+  // shown as a.b.c.d, so --udp-from 192.168.1.20 matches it.
+  static asio::ip::address plain(const asio::ip::address& a) {
+    if (a.is_v6() && a.to_v6().is_v4_mapped())
+      return asio::ip::make_address_v4(asio::ip::v4_mapped, a.to_v6());
+    return a;
+  }
+
   // Notes the datagram's sender among those seen; false when udp_from refuses it.
   bool accept_sender() {
-    const asio::ip::address from = udp_sender.address();
+    const asio::ip::address from = plain(udp_sender.address());
     if (udp_only && from != *udp_only) {
       ++st.udp_refused;
       return false;

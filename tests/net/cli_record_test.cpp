@@ -107,11 +107,20 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
                                code);
   CAPTURE(out);
   CHECK(code == 0);
+  std::size_t recorded = 0;
   for (const char* name : {"take.bvh", "take.avatar1.bvh", "take.avatar2.bvh"}) {
     CAPTURE(name);
     CHECK(out.find(std::string(" frames to ") + (dir / name).string()) != std::string::npos);
+    recorded += read_bvh_file(dir / name).frame_count;
     CHECK(read_bvh_file(dir / name).frame_count > 10);
   }
+  // "received" counts the frames of the take: none after it stopped (the demo sender goes
+  // on sending while the writer closes the takes).
+  unsigned long long received = 0;
+  const auto at = out.find("received ");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(std::sscanf(out.c_str() + at, "received %llu frames", &received) == 1);
+  CHECK(received == recorded);
   const std::string before = [&] {
     std::FILE* f = std::fopen(take.c_str(), "rb");
     std::string s(4096, '\0');

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "app/demo_source.h"
 #include "app/live_source.h"
@@ -296,4 +297,59 @@ TEST_CASE("StreamClient: one consumer after another, not at once, is allowed") {
   // The first consumer is gone (joined); handing the client over is fine if it says so.
   client.release_consumer();
   CHECK(client.status().state == ConnectionState::Idle);
+}
+
+TEST_CASE("Start recording with no name: each take a new timestamped file in the takes folder") {
+  StreamServer server(app::demo_clip(), paced_sender(240.0));
+  server.start();
+  const fs::path takes_dir = test::output_dir() / "threads_takes" / "not-yet";
+  fs::remove_all(takes_dir.parent_path());  // the folder is created by the first take
+
+  app::LiveOptions lo;
+  lo.config.host = "127.0.0.1";
+  lo.config.port = server.port();
+  lo.connect_on_start = true;
+  lo.takes_dir = takes_dir;
+  std::optional<app::LiveSource> live;
+  viewer::Scene scene;
+  viewer::ViewerSettings settings;
+  viewer::ConnectionView view;
+  // Two takes back to back (within one second: the clock alone would give the same name).
+  std::vector<std::string> takes;
+  std::vector<std::uint64_t> counts;
+  bool asked = false;
+  const bool done = run_render_loop(
+      [&] {
+        if (!live) live.emplace(lo);
+        live->update(scene, settings, view);
+        viewer::UiRequests req;
+        if (!view.recording && !asked && view.frames_total > 10) {
+          req.record_start = true;  // record_path empty, as the panel's default
+          asked = true;
+        } else if (view.recording && view.record_frames >= 30) {
+          req.record_stop = true;
+        } else if (!view.recording && asked && !view.last_take.empty() &&
+                   (takes.empty() || takes.back() != view.last_take)) {
+          takes.push_back(view.last_take);
+          counts.push_back(view.record_frames);
+          if (takes.size() == 2) return false;
+          asked = false;
+        }
+        live->handle(req, settings);
+        return true;
+      },
+      60.0);
+  REQUIRE(done);
+  live.reset();
+  REQUIRE(takes.size() == 2);
+  CHECK(takes[0] != takes[1]);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CAPTURE(takes[i]);
+    const fs::path p(takes[i]);
+    CHECK(p.parent_path() == takes_dir);
+    const std::string name = p.filename().string();
+    CHECK(name.starts_with("take-"));
+    CHECK(name.ends_with(".bvh"));
+    CHECK(read_bvh_file(p).frame_count == counts[i]);  // the second did not touch the first
+  }
 }
