@@ -20,9 +20,12 @@ namespace {
 
 // The stream's rate in whole frames per second: from the median time between frames (the
 // steadiest figure), else the count over the last second.
+// A usual rate within 2 % is taken as that rate: on a loaded machine a 60 Hz stream's
+// median gap can read 16.4 ms, which is no reason for a 61 fps clip.
 int stream_rate(const ClientStatus& status) {
   double rate = status.median_inter_arrival_ms > 0 ? 1000.0 / status.median_inter_arrival_ms
                                                    : status.frames_per_s;
+  if (rate > 0) rate = 1.0 / snap_frame_time(1.0 / rate);
   return std::clamp(static_cast<int>(std::lround(rate)), 1, 1000);
 }
 

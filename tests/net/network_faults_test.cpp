@@ -361,7 +361,9 @@ TEST_CASE("stall: no bytes for MOCAP_STALL_SECONDS (default 30), stalled shown, 
   CHECK(after.decoder.errors_total() == 0);
   CHECK(after.missing_frames == 0);
   CHECK(after.recorder.frames_written == kBefore + kAfter);
-  CHECK(after.connects == 1);
+  // The stall made no reconnect. (After its last frame the sender closes the connection,
+  // so by now the client may have reconnected: `after` cannot tell.)
+  CHECK(later.connects == 1);
   MESSAGE("stall " << stall_s << " s: stalled after " << early.since_last_frame_s << " s; gap seen "
                    << later.since_last_frame_s << " s; render loop p99 " << stall_p99 << " ms over "
                    << stall_loops << " loops");
