@@ -306,7 +306,14 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   v.bytes_per_second = s.bytes_per_s;
   v.frames_total = s.total_frames;
   v.bytes_total = s.total_bytes;
+  fill_stream_view(s, v);
+  fill_avatar_rows(s, v);
+  fill_network_view(s, v);
+  fill_recording_view(s.recorder, v);
+}
 
+// Bad frames by kind, the wire format and the layout.
+void LiveSource::fill_stream_view(const ClientStatus& s, viewer::ConnectionView& v) {
   std::size_t kinds = 0;
   for (std::size_t k = 0; k < kDecodeErrorKinds; ++k) kinds += s.decoder.errors[k] ? 1 : 0;
   v.bad_frames.resize(kinds);
@@ -330,13 +337,17 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
     else
       v.layout = std::to_string(s.value_count) + " values: no Neuron layout (not shown)";
   }
+}
 
+// One row per avatar seen, then one per take of the recording, where the operator looks:
+// its avatar, count and trouble.
+void LiveSource::fill_avatar_rows(const ClientStatus& s, viewer::ConnectionView& v) const {
   char text[160];
   std::size_t avatars = 0;
   for (const AvatarInfo& a : s.avatars) avatars += a.seen ? 1 : 0;
   const RecorderStatus& rec = s.recorder;
   v.avatars.resize(avatars + rec.take_count);
-  row = 0;
+  std::size_t row = 0;
   for (std::size_t a = 0; a < s.avatars.size(); ++a) {
     const AvatarInfo& info = s.avatars[a];
     if (!info.seen) continue;
@@ -345,7 +356,6 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
                                 static_cast<unsigned long long>(info.frames), info.value_count);
     v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
   }
-  // Each take of the recording, where the operator looks: its avatar, count and trouble.
   for (std::uint32_t i = 0; i < rec.take_count; ++i) {
     const TakeStatus& t = rec.takes[i];
     const char* name = std::strrchr(t.path.data(), '/');
@@ -356,15 +366,19 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
         t.error[0] ? ", FAILED" : "");
     v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
   }
+}
+
+// Why it stalls, late and missing frames, and avatar 0's inter-arrival times.
+void LiveSource::fill_network_view(const ClientStatus& s, viewer::ConnectionView& v) {
   if (s.stall == Stall::NoBytes) {
     v.reason.assign("stalled: no bytes for 1 s");
   } else if (s.stall == Stall::NoValidFrames) {
+    char text[160];
     const int n =
         std::snprintf(text, sizeof text, "stalled: bytes arriving but no valid frame (%llu bytes)",
                       static_cast<unsigned long long>(s.bytes_since_frame));
     v.reason.assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
   }
-
   v.late_frames = s.late_frames;
   v.missing_frames = s.missing_frames;
   v.median_inter_arrival_ms = s.median_inter_arrival_ms;
@@ -374,8 +388,10 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
   v.inter_arrival_ms.assign(
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals - shown),
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals));
+}
 
-  const RecorderStatus& r = s.recorder;
+// REC, its time, frames and errors, and the take to open once the writer has closed it.
+void LiveSource::fill_recording_view(const RecorderStatus& r, viewer::ConnectionView& v) {
   v.recording = r.recording || r.waiting_for_layout;
   v.record_waiting = r.waiting_for_layout;
   if (r.path[0]) v.record_path.assign(r.path.data());
@@ -389,7 +405,6 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
                       r.error[0] ? "; " : "", static_cast<unsigned long long>(r.overflow));
     v.record_error.append(words, static_cast<std::size_t>(std::clamp(n, 0, 95)));
   }
-  // The take to open once the writer has closed it.
   if (was_recording_ && !v.recording && !r.finishing && r.frames_written > 0 && r.error[0] == '\0')
     last_take_.assign(r.path.data());
   was_recording_ = v.recording || r.finishing;

@@ -114,6 +114,10 @@ class LiveSource {
 
  private:
   void fill_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void fill_stream_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void fill_avatar_rows(const ClientStatus& status, viewer::ConnectionView& view) const;
+  static void fill_network_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void fill_recording_view(const RecorderStatus& recorder, viewer::ConnectionView& view);
   void name_target(const ClientStatus& status, std::string& out) const;
   void connect_now();
 
