@@ -40,6 +40,14 @@ bool bind_sender(udp::socket& s, const char* address) {
   return !ec;
 }
 
+// `good` on 127.0.0.1 and `other` on 127.0.0.2; false (said) if 127.0.0.2 is not here.
+bool bind_good_and_other(udp::socket& good, udp::socket& other) {
+  REQUIRE(bind_sender(good, "127.0.0.1"));
+  if (bind_sender(other, "127.0.0.2")) return true;
+  MESSAGE("SKIPPED: cannot bind 127.0.0.2 here (no second loopback address)");
+  return false;
+}
+
 StreamClient::Options udp_options(const char* bind, const char* from, FrameCollector* tap) {
   StreamClient::Options o;
   o.config.host = bind;
@@ -51,23 +59,35 @@ StreamClient::Options udp_options(const char* bind, const char* from, FrameColle
   return o;
 }
 
-// Sends `n` datagrams from each socket, interleaved: markers 1000+i from `refused`, i from
-// `accepted`, to `to`.
-void send_both(udp::socket& refused, udp::socket& accepted, const udp::endpoint& to, int n) {
+// Sends `n` datagrams from each socket, interleaved: markers 1000+i from `refused` (to
+// `refused_to`), i from `accepted` (to `accepted_to`).
+void send_both(udp::socket& refused, const udp::endpoint& refused_to, udp::socket& accepted,
+               const udp::endpoint& accepted_to, int n) {
   for (int i = 0; i < n; ++i) {
-    refused.send_to(asio::buffer(datagram(1000.0f + static_cast<float>(i))), to);
-    accepted.send_to(asio::buffer(datagram(static_cast<float>(i))), to);
+    refused.send_to(asio::buffer(datagram(1000.0f + static_cast<float>(i))), refused_to);
+    accepted.send_to(asio::buffer(datagram(static_cast<float>(i))), accepted_to);
   }
 }
 
-// The collected frames are exactly markers 0 .. n-1, in order (none of the refused ones).
-void check_only_accepted(FrameCollector& tap, int n) {
+// Once `n` datagrams were refused and `n` decoded: the frames are exactly markers 0 .. n-1
+// in order (none of the refused ones), and `accepted` is the one sender listed, shown as
+// 127.0.0.1:PORT.
+void check_filtered(StreamClient& client, FrameCollector& tap, int n, const udp::socket& accepted) {
+  const auto want = static_cast<std::uint64_t>(n);
+  REQUIRE(wait_status(client, [&](const ClientStatus& s) {
+    return s.udp_refused == want && s.total_frames == want;
+  }));
   const auto items = tap.items();
   REQUIRE(items.size() == static_cast<std::size_t>(n));
   int wrong = 0;
   for (int i = 0; i < n; ++i)
     if (items[static_cast<std::size_t>(i)].values[0] != static_cast<float>(i)) ++wrong;
   CHECK(wrong == 0);
+  const ClientStatus& s = client.status();
+  CHECK(s.decoder.errors_total() == 0);
+  REQUIRE(s.udp_sender_count == 1);  // the refused sender is not listed as a source
+  CHECK(std::string(s.udp_senders[0].data()) ==
+        "127.0.0.1:" + std::to_string(accepted.local_endpoint().port()));
 }
 
 }  // namespace
@@ -81,28 +101,17 @@ TEST_CASE("UDP --udp-from 127.0.0.1: datagrams from 127.0.0.2 are refused and co
   const udp::endpoint to(asio::ip::make_address("127.0.0.1"), client.status().port);
   asio::io_context io;
   udp::socket other(io), good(io);
-  REQUIRE(bind_sender(good, "127.0.0.1"));
-  if (!bind_sender(other, "127.0.0.2")) {
-    MESSAGE("SKIPPED: cannot bind 127.0.0.2 here (no second loopback address)");
-    return;
-  }
+  if (!bind_good_and_other(good, other)) return;
   constexpr int kFrames = 60;
-  send_both(other, good, to, kFrames);
-  REQUIRE(wait_status(client, [&](const ClientStatus& s) {
-    return s.udp_refused == kFrames && s.total_frames == kFrames;
-  }));
-  check_only_accepted(tap, kFrames);
-  const ClientStatus& s = client.status();
-  CHECK(s.decoder.errors_total() == 0);
-  REQUIRE(s.udp_sender_count == 1);  // the refused sender is not listed as a source
-  CHECK(std::string(s.udp_senders[0].data()) ==
-        "127.0.0.1:" + std::to_string(good.local_endpoint().port()));
+  send_both(other, to, good, to, kFrames);
+  check_filtered(client, tap, kFrames, good);
 
   // Without --udp-from both are accepted, and both are listed.
   FrameCollector all;
   StreamClient open_client(udp_options("127.0.0.1", "", &all));
   REQUIRE(wait_status(open_client, [](const ClientStatus& st) { return st.port != 0; }));
-  send_both(other, good, udp::endpoint(to.address(), open_client.status().port), kFrames);
+  const udp::endpoint open_to(to.address(), open_client.status().port);
+  send_both(other, open_to, good, open_to, kFrames);
   REQUIRE(wait_status(open_client, [&](const ClientStatus& st) {
     return st.total_frames == 2 * kFrames && st.udp_sender_count == 2;
   }));
@@ -126,21 +135,9 @@ TEST_CASE("UDP on both stacks (::): --udp-from 127.0.0.1 accepts the IPv4 sender
     MESSAGE("SKIPPED: no ::1 here (IPv6 off)");
     return;
   }
-  constexpr int kFrames = 40;
-  for (int i = 0; i < kFrames; ++i) {
-    v6.send_to(asio::buffer(datagram(1000.0f + static_cast<float>(i))),
-               udp::endpoint(asio::ip::make_address("::1"), port));
-    v4.send_to(asio::buffer(datagram(static_cast<float>(i))),
-               udp::endpoint(asio::ip::make_address("127.0.0.1"), port));
-  }
-  REQUIRE(wait_status(client, [&](const ClientStatus& s) {
-    return s.udp_refused == kFrames && s.total_frames == kFrames;
-  }));
-  check_only_accepted(tap, kFrames);
-  // Shown as the IPv4 address it is, not ::ffff:127.0.0.1.
-  REQUIRE(client.status().udp_sender_count == 1);
-  CHECK(std::string(client.status().udp_senders[0].data()) ==
-        "127.0.0.1:" + std::to_string(v4.local_endpoint().port()));
+  send_both(v6, udp::endpoint(asio::ip::make_address("::1"), port), v4,
+            udp::endpoint(asio::ip::make_address("127.0.0.1"), port), 40);
+  check_filtered(client, tap, 40, v4);  // shown as 127.0.0.1, not ::ffff:127.0.0.1
 }
 
 TEST_CASE("mocap-viewer --headless --udp --udp-from: refused datagrams counted in the summary") {
@@ -152,11 +149,7 @@ TEST_CASE("mocap-viewer --headless --udp --udp-from: refused datagrams counted i
   }
   asio::io_context io;
   udp::socket other(io), good(io);
-  REQUIRE(bind_sender(good, "127.0.0.1"));
-  if (!bind_sender(other, "127.0.0.2")) {
-    MESSAGE("SKIPPED: cannot bind 127.0.0.2 here (no second loopback address)");
-    return;
-  }
+  if (!bind_good_and_other(good, other)) return;
   const auto take = mocap::test::output_dir() / "net" / "udp_from_take.bvh";
   std::filesystem::create_directories(take.parent_path());
   std::filesystem::remove(take);
@@ -175,9 +168,8 @@ TEST_CASE("mocap-viewer --headless --udp --udp-from: refused datagrams counted i
   }
   REQUIRE(port != 0);
   constexpr int kFrames = 50;
-  send_both(other, good,
-            udp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<std::uint16_t>(port)),
-            kFrames);
+  const udp::endpoint to(asio::ip::make_address("127.0.0.1"), static_cast<std::uint16_t>(port));
+  send_both(other, to, good, to, kFrames);
   while (std::fgets(line, sizeof line, out)) log += line;
   const int code = mocap::test::close_command(out);
   CAPTURE(log);

@@ -43,7 +43,10 @@ fi
 
 logs=build/release/bench-compare-logs
 rm -rf "$logs"; mkdir -p "$logs"
-declare -A args=([bench_stream_cpu]="--seconds 5")
+# Shorter than tests/run-benchmarks.sh's runs, so that several repetitions fit: 10 s of the
+# 120 Hz latency stream, 5 s of the CPU one, 100 rendered frames.
+declare -A args=([bench_stream_cpu]="--seconds 5" [bench_stream_latency]="--frames 1200"
+                 [bench_render_frame]="100")
 for ((r = 1; r <= reps; r++)); do
   order="old new"; [ $((r % 2)) -eq 0 ] && order="new old"
   for b in $benches; do
@@ -53,7 +56,8 @@ for ((r = 1; r <= reps; r++)); do
       if [ "$b" = bench_stream_latency ]; then
         for fmt in text binary; do
           echo "rep $r: $side $b --format $fmt" >&2
-          "$dir/tests/$b" --format $fmt >"$logs/${b}_$fmt.$side.$r.log" 2>&1
+          # shellcheck disable=SC2086
+          "$dir/tests/$b" ${args[$b]} --format $fmt >"$logs/${b}_$fmt.$side.$r.log" 2>&1
         done
       else
         echo "rep $r: $side $b" >&2

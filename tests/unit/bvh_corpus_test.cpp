@@ -69,6 +69,20 @@ struct Outcome {
   long peak_growth_kb = 0;
 };
 
+// Reads `path` and says how it went: the one read both read_in_child variants run.
+Outcome::Kind read_classified(const std::filesystem::path& path, std::string& what) {
+  try {
+    read_bvh_file(path);
+    return Outcome::NoError;
+  } catch (const BvhError& e) {
+    what = e.what();
+    return Outcome::BvhErrorThrown;
+  } catch (const std::exception& e) {
+    what = e.what();
+    return Outcome::OtherException;
+  }
+}
+
 struct ChildReport {
   int kind;
   double seconds;
@@ -101,16 +115,7 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
     Outcome r;
     const long before = peak_working_set_kb();
     const double t0 = process_cpu_seconds();
-    try {
-      read_bvh_file(path);
-      r.kind = Outcome::NoError;
-    } catch (const BvhError& e) {
-      r.kind = Outcome::BvhErrorThrown;
-      r.what = e.what();
-    } catch (const std::exception& e) {
-      r.kind = Outcome::OtherException;
-      r.what = e.what();
-    }
+    r.kind = read_classified(path, r.what);
     r.seconds = process_cpu_seconds() - t0;
     r.peak_growth_kb = peak_working_set_kb() - before;
     result->set_value(std::move(r));
@@ -135,16 +140,9 @@ Outcome read_in_child(const std::filesystem::path& path, double timeout_s) {
     ChildReport r{};
     const long before = mocap::test::proc_status_kb("VmHWM:");
     const double t0 = process_cpu_seconds();
-    try {
-      read_bvh_file(path);
-      r.kind = Outcome::NoError;
-    } catch (const BvhError& e) {
-      r.kind = Outcome::BvhErrorThrown;
-      std::snprintf(r.what, sizeof r.what, "%s", e.what());
-    } catch (const std::exception& e) {
-      r.kind = Outcome::OtherException;
-      std::snprintf(r.what, sizeof r.what, "%s", e.what());
-    }
+    std::string what;
+    r.kind = read_classified(path, what);
+    std::snprintf(r.what, sizeof r.what, "%s", what.c_str());
     r.seconds = process_cpu_seconds() - t0;
     r.peak_growth_kb = mocap::test::proc_status_kb("VmHWM:") - before;
     const ssize_t written = ::write(fds[1], &r, sizeof r);
