@@ -4,6 +4,7 @@
 
 #include "app/viewer_options.h"
 #include "stream/bvh/bvh_reader.h"
+#include "stream/platform/file_io.h"
 
 namespace mocap::app {
 
@@ -15,7 +16,7 @@ inline int load_command_clip(const ViewerOptions& options, const char* flag, Cli
     return 2;
   }
   try {
-    clip = read_bvh_file(options.file);
+    clip = read_bvh_file(platform::utf8_path(options.file));
   } catch (const BvhError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;

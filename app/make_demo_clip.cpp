@@ -5,12 +5,13 @@
 #include <exception>
 #include <string>
 
-#include "app/process_setup.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/model/demo_clip.h"
+#include "stream/platform/file_io.h"
+#include "stream/platform/process.h"
 
 int main(int argc, char** argv) {
-  mocap::app::prepare_process();
+  mocap::platform::prepare_process(argc, argv);
   std::string out = "demo.bvh";
   double seconds = 8.0, fps = 60.0;
   CLI::App cli{"mocap-make-demo-clip: write the procedural demo clip as a .bvh file"};
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
   }
   try {
     const mocap::Clip clip = mocap::make_demo_clip(seconds, fps);
-    mocap::write_bvh_file(clip, out);
+    mocap::write_bvh_file(clip, mocap::platform::utf8_path(out));
     std::printf("%s: %zu frames at %.6g s, %zu values a frame\n", out.c_str(), clip.frame_count,
                 clip.frame_time, clip.skeleton.values_per_frame);
   } catch (const std::exception& e) {

@@ -1,9 +1,9 @@
 // Progress bar drawing (see progress_bar.h).
 #include "app/progress_bar.h"
 
-#include <unistd.h>
-
 #include <algorithm>
+
+#include "stream/platform/process.h"
 
 namespace mocap::app {
 
@@ -11,7 +11,7 @@ ProgressBar::ProgressBar(std::string label, long long total, std::FILE* out)
     : label_(std::move(label)),
       total_(std::max(total, 1LL)),
       out_(out),
-      terminal_(isatty(fileno(out)) != 0),
+      terminal_(platform::is_terminal(out)),
       start_(std::chrono::steady_clock::now()),
       last_draw_(start_) {}
 

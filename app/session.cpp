@@ -9,6 +9,7 @@
 
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
+#include "stream/platform/file_io.h"
 
 namespace mocap::app {
 namespace {
@@ -99,7 +100,7 @@ int Session::open_start_scene(const ViewerOptions& o, viewer::ViewerSettings& se
     std::optional<Clip> clip;
     std::string error;
     try {
-      clip = read_bvh_file(o.file, read);
+      clip = read_bvh_file(platform::utf8_path(o.file), read);
     } catch (const std::exception& e) {
       error = e.what();
     }
@@ -287,7 +288,7 @@ bool Session::update(double dt, viewer::ViewerSettings& settings) {
 }
 
 void Session::start_open(const std::string& path) {
-  loader_.start(path);
+  loader_.start(platform::utf8_path(path));
   scene_.file.loading = true;
   scene_.file.loading_path = path;
   scene_.file.progress = 0.0f;

@@ -11,7 +11,8 @@
 #include <sstream>
 #include <system_error>
 
-#include <unistd.h>
+#include "stream/platform/file_io.h"
+#include "stream/platform/process.h"
 
 namespace mocap {
 namespace {
@@ -80,15 +81,15 @@ SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions
   if (!std::filesystem::exists(path, ec)) return result;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    result.warnings.push_back(path.string() + ": cannot be read (" + std::strerror(errno) +
-                              "); using defaults");
+    result.warnings.push_back(platform::utf8_string(path) + ": cannot be read (" +
+                              std::strerror(errno) + "); using defaults");
     return result;
   }
   result.found = true;
   std::vector<std::string> recent;
   std::string line;
   std::size_t number = 0;
-  const std::string name = path.filename().string();
+  const std::string name = platform::utf8_string(path.filename());
   while (std::getline(in, line)) {
     ++number;
     const std::string_view text = trim(line);
@@ -130,7 +131,7 @@ std::string settings_text(const app::ViewerOptions& o) {
 bool save_settings(const app::ViewerOptions& options, const std::filesystem::path& path,
                    std::string* error) {
   auto fail = [&](const std::string& what) {
-    if (error) *error = path.string() + ": " + what;
+    if (error) *error = platform::utf8_string(path) + ": " + what;
     return false;
   };
   std::error_code ec;
@@ -140,7 +141,7 @@ bool save_settings(const app::ViewerOptions& options, const std::filesystem::pat
   }
   // The temporary sits beside the target so that rename() replaces it atomically.
   std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid());
+  temp += ".tmp." + std::to_string(platform::process_id());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) return fail(std::string("cannot write: ") + std::strerror(errno));
@@ -162,7 +163,7 @@ bool save_settings(const app::ViewerOptions& options, const std::filesystem::pat
 
 std::optional<std::filesystem::path> settings_path_for(const app::ViewerOptions& o) {
   if (o.no_config || o.headless || !o.screenshot.empty()) return std::nullopt;
-  if (!o.config.empty()) return std::filesystem::path(o.config);
+  if (!o.config.empty()) return platform::utf8_path(o.config);
   if (config_dir().empty()) return std::nullopt;
   return default_settings_path();
 }

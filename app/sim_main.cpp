@@ -10,9 +10,10 @@
 #include <thread>
 
 #include "app/command_docs.h"
-#include "app/process_setup.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
+#include "stream/platform/file_io.h"
+#include "stream/platform/process.h"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -101,7 +102,7 @@ int serve(mocap::Clip clip, const mocap::ServerOptions& o, const std::string& fo
 }  // namespace
 
 int main(int argc, char** argv) {
-  mocap::app::prepare_process();
+  mocap::platform::prepare_process(argc, argv);
   SimCommandLine c;
   c.server.port = 7001;
   CLI::App cli{"mocap-stream-sim: serve a .bvh clip as a Perception Neuron (Axis Neuron) stream"};
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
   };
   mocap::Clip clip;
   try {
-    clip = mocap::read_bvh_file(c.file, mocap::BvhReadOptions{});
+    clip = mocap::read_bvh_file(mocap::platform::utf8_path(c.file), mocap::BvhReadOptions{});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mocap-stream-sim: %s\n", e.what());
     return 1;

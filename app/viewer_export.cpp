@@ -8,6 +8,7 @@
 #include "app/viewer_options.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/csv_export.h"
+#include "stream/platform/file_io.h"
 
 namespace mocap::app {
 namespace {
@@ -18,7 +19,7 @@ int export_csv(const ViewerOptions& options, const std::string& out_path, const 
                Writer write) {
   Clip clip;
   if (const int code = load_command_clip(options, flag, clip)) return code;
-  std::ofstream out(out_path, std::ios::binary | std::ios::trunc);
+  std::ofstream out(platform::utf8_path(out_path), std::ios::binary | std::ios::trunc);
   if (!out) {
     std::fprintf(stderr, "%s: cannot open for writing\n", out_path.c_str());
     return 1;

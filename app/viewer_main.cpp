@@ -2,14 +2,14 @@
 // app/viewer_options.h) and dispatches to one command.
 #include <CLI/CLI.hpp>
 
-#include "app/process_setup.h"
 #include "app/command_docs.h"
 #include "app/viewer_options.h"
+#include "stream/platform/process.h"
 
 using mocap::app::ViewerOptions;
 
 int main(int argc, char** argv) {
-  mocap::app::prepare_process();
+  mocap::platform::prepare_process(argc, argv);
   ViewerOptions o;
   CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
   cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option

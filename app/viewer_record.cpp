@@ -16,6 +16,7 @@
 #include "stream/model/neuron_skeleton.h"
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
+#include "stream/platform/file_io.h"
 
 namespace mocap::app {
 
@@ -167,7 +168,7 @@ int run_headless_record(const ViewerOptions& o) {
   request.variant = o.view.variant;
   if (!o.file.empty()) {  // a loaded header: the layout of a generic stream
     try {
-      Clip clip = read_bvh_file(o.file);
+      Clip clip = read_bvh_file(platform::utf8_path(o.file));
       if (!layout_for_value_count(clip.skeleton.values_per_frame))
         config.expected_values = clip.skeleton.values_per_frame;
       request.generic_header = std::move(clip.skeleton);

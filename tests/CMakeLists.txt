@@ -46,8 +46,14 @@ if(MOCAP_BUILD_TESTS)
     add_executable(${name} ${sources} doctest_main.cpp)
     target_link_libraries(${name} PRIVATE mocap_stream mocap_app_options mocap_test_support doctest::doctest
                                           mocap_warnings ${ARGN})
+    # Under Wine every program shares one wineserver, through which each socket and timer
+    # call goes: a paced or timed net test beside another test measures that one's load.
+    set(serial "")
+    if(CMAKE_CROSSCOMPILING AND label STREQUAL "net")
+      set(serial RUN_SERIAL ON)
+    endif()
     doctest_discover_tests(${name} TEST_PREFIX "${label}: " ADD_LABELS 0
-      PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:"
+      PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:" ${serial}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endfunction()
 
@@ -127,6 +133,15 @@ if(MOCAP_BUILD_TESTS)
   add_test(NAME "cli: --export-angles" COMMAND sh -c "${run}\"$0\" --export-angles \"$2\" \"$1\" && head -n 1 \"$2\" | cut -c1-60 && wc -l < \"$2\"" ${viewer} ${good} ${out}/cli-angles.csv)
   set_tests_properties("cli: --export-angles" PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION
     "wrote 2 frames to .*cli-angles.csv\nframe,time,Hips.Xposition,Hips.Yposition,Hips.Zposition,Hips\n3\n")
+
+  # A file name outside ASCII, read and written (Windows: the wide command line and API).
+  set(utf8_clip "${out}/cli-clip-été-日本.bvh")
+  set(utf8_csv "${out}/cli-angles-été-日本.csv")
+  add_test(NAME "cli: a UTF-8 file name, read and written"
+           COMMAND sh -c "rm -f \"$3\" && cp \"$1\" \"$2\" && ${run}\"$0\" --info \"$2\" | head -n 2 && ${run}\"$0\" --export-angles \"$3\" \"$2\" && wc -l < \"$3\""
+                   ${viewer} ${good} ${utf8_clip} ${utf8_csv})
+  set_tests_properties("cli: a UTF-8 file name, read and written" PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "file: [^\n]*cli-clip-été-日本.bvh\njoints: 59\nwrote 2 frames to [^\n]*cli-angles-été-日本.csv\n3\n")
 
   # The whole command line against what it was before the options table: every --help line,
   # and each case's exit code and first error line (tests/cli/cases.txt). Linux programs only.

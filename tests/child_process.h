@@ -34,7 +34,9 @@ inline std::filesystem::path program_path(const std::filesystem::path& dir,
 inline FILE* open_command(const std::string& command) {
   std::fflush(nullptr);
 #ifdef _WIN32
-  return ::_popen(command.c_str(), "rb");
+  // cmd.exe /c drops the first and the last '"' of a line that starts with one and holds
+  // more than two ("prog" ... "file" would lose both halves' quotes): one more pair outside.
+  return ::_popen(("\"" + command + "\"").c_str(), "rb");
 #else
   return ::popen(command.c_str(), "r");
 #endif

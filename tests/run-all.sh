@@ -17,10 +17,10 @@ root=$(pwd)
 # ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
 # objects another tree of the project compiled on this machine.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
-# Default: the stages run green on a fresh clone of this commit. asan, tsan, fuzz and wine
-# exist and are run by name (MOCAP_STAGES="asan tsan fuzz wine"); they were not run on the
-# code merged on 2026-12-16 and go back into the default once they have been (issue 12).
-stages=${MOCAP_STAGES:-release soak}
+# Default: the stages run green on a fresh clone of this commit. asan, tsan and fuzz exist
+# and are run by name (MOCAP_STAGES="asan tsan fuzz"); they were not run on the code merged
+# on 2026-12-16 and go back into the default once they have been (issue 12).
+stages=${MOCAP_STAGES:-release soak wine}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
 passed=0
 failed=0
@@ -126,14 +126,20 @@ stage_soak() {
 
 stage_wine() {
   # Windows: MinGW-w64 and wine64 are installed only for this stage. The Wine prefix is
-  # build/mingw/wineprefix (no display, WINEDEBUG=-all); its wineserver is stopped at the end.
+  # build/mingw/wineprefix (no display, WINEDEBUG=-all). One wineserver serves the whole
+  # stage (started here, its services on /dev/null: see third_party/wine-run.sh) and is
+  # stopped at the end, checked gone. Every test has CTest's 300 s timeout (the mingw test
+  # preset); every cross-OS program runs under timeout(1).
   note "wine: install, build (mingw)"
   third_party/install-deps.sh wine || { record "install wine" 1; return; }
   if ! build mingw mocap_unit_tests mocap_net_tests mocap-viewer mocap-stream-sim; then
     record "build mingw" 1; return
   fi
   local wineserver=/usr/lib/wine/wineserver
-  export WINEPREFIX=$root/build/mingw/wineprefix WINEDEBUG=-all
+  export WINEPREFIX=$root/build/mingw/wineprefix WINEDEBUG=-all LC_ALL=C.UTF-8
+  # The prefix is made on first use (wine-run.sh); then a server that stays until -k.
+  third_party/wine-run.sh cmd.exe /c exit </dev/null >/dev/null 2>&1
+  "$wineserver" -p </dev/null >/dev/null 2>&1
   note "wine: ctest (unit, net under wine64)"
   run_ctest mingw -j2
   note "wine: cross-OS loopback (Windows sender -> Linux recorder, Linux sender -> Windows recorder)"
@@ -150,11 +156,14 @@ stage_wine() {
   # A wineserver left running would keep CI waiting: stop it and check that it is gone.
   "$wineserver" -k 2>/dev/null
   timeout 20 "$wineserver" -w 2>/dev/null
-  local left
-  left=$(pgrep -x wineserver64; pgrep -x wineserver)
+  # This prefix's server works in a folder named after the prefix's device and inode.
+  local left server_dir pid
+  server_dir=$(stat -c '%d %i' "$WINEPREFIX" | { read -r d i; printf 'server-%x-%x' "$d" "$i"; })
+  left=$(for pid in $(pgrep -x wineserver64; pgrep -x wineserver); do
+    case $(readlink "/proc/$pid/cwd" 2>/dev/null) in */"$server_dir") echo "$pid" ;; esac; done)
   if [ -n "$left" ]; then echo "wine: wineserver still running: $left"; record "wine: wineserver stopped" 1
   else echo "wine: wineserver stopped"; fi
-  unset WINEPREFIX WINEDEBUG
+  unset WINEPREFIX WINEDEBUG LC_ALL
 }
 
 mkdir -p build

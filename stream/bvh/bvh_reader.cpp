@@ -31,8 +31,8 @@ Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& opti
   platform::FileBytes bytes;
   std::string error;
   if (!platform::read_whole_file(path, options.max_file_bytes, bytes, error))
-    throw BvhError(path.string(), 0, 0, error);
-  return read_bvh(bytes.view(), path.string(), options);
+    throw BvhError(platform::utf8_string(path), 0, 0, error);
+  return read_bvh(bytes.view(), platform::utf8_string(path), options);
 }
 
 }  // namespace mocap

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "stream/platform/file_io.h"
+
 namespace mocap {
 namespace {
 
@@ -134,10 +136,10 @@ void write_bvh(const Clip& clip, std::ostream& out) {
 
 void write_bvh_file(const Clip& clip, const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+  if (!out) throw std::runtime_error(platform::utf8_string(path) + ": cannot open for writing");
   write_bvh(clip, out);
   out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": write failed");
+  if (!out) throw std::runtime_error(platform::utf8_string(path) + ": write failed");
 }
 
 }  // namespace mocap

@@ -204,7 +204,8 @@ void TakeWriter::process(Block& block) {
     take.frames_width = block.frames_width;
     take.time_offset = block.time_offset;
     take.time_width = block.time_width;
-    if (!take.file.create(block.path, block.mode)) return fail(take, take.file.error());
+    if (!take.file.create(platform::utf8_path(block.path), block.mode))
+      return fail(take, take.file.error());
     {
       std::lock_guard lock(mutex_);
       results_[static_cast<std::size_t>(block.take)].created = true;

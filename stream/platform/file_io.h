@@ -1,6 +1,7 @@
 // The one file-access layer of stream/: a whole file read into memory (regular files only,
 // with a size bound) and a take file written, patched in place and synced. The interface
-// holds no POSIX or Win32 type: file_io_posix.cpp implements it here, a Win32 file can too.
+// holds no POSIX or Win32 type: file_io.cpp implements it once, on the few system calls of
+// native_file.h (system_posix.cpp, system_win32.cpp). Names are UTF-8 on both systems.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -10,6 +11,11 @@
 #include <string_view>
 
 namespace mocap::platform {
+
+// A UTF-8 name as a path (on Windows std::filesystem::path(std::string) would read the
+// bytes in the ANSI code page), and a path's name in UTF-8, for messages and options.
+std::filesystem::path utf8_path(std::string_view name);
+std::string utf8_string(const std::filesystem::path& path);
 
 // A file's bytes, read once. Not zero-filled before the read (a clip can be large).
 struct FileBytes {
@@ -41,7 +47,7 @@ enum class CreateMode : unsigned char {
 // failure the file is closed and error() says why; every later call returns false.
 class TakeFile {
  public:
-  TakeFile();
+  TakeFile() = default;
   ~TakeFile();  // closes without reporting (call close() to know whether it worked)
   TakeFile(TakeFile&&) noexcept;
   TakeFile& operator=(TakeFile&&) noexcept;
@@ -62,16 +68,16 @@ class TakeFile {
   // or an earlier call had failed. Closing a file never opened returns true.
   bool close();
 
-  bool is_open() const;
-  std::uint64_t size() const { return size_; }  // bytes appended so far
-  const std::string& path() const { return path_; }
+  bool is_open() const { return file_ != -1; }
+  std::uint64_t size() const { return size_; }       // bytes appended so far
+  const std::string& path() const { return path_; }  // UTF-8
   const std::string& error() const { return error_; }
 
  private:
-  struct Handle;
   bool fail(std::string message);  // closes, keeps the message, returns false
+  void discard();                  // closes without reporting
 
-  std::unique_ptr<Handle> handle_;
+  std::intptr_t file_ = -1;  // native_file.h's File: a descriptor or a HANDLE
   std::string path_;
   std::string error_;
   std::uint64_t size_ = 0;

@@ -162,7 +162,7 @@ TEST_CASE("text values are recorded with the sender's own decimals") {
 TEST_CASE("an existing take is never overwritten without overwrite") {
   const fs::path dir = out_dir("overwrite");
   const fs::path path = dir / "take.bvh";
-  { std::ofstream(path) << "the first take\n"; }
+  { std::ofstream(path, std::ios::binary) << "the first take\n"; }
   RecordRequest r;
   r.path = path.string();
   Recorder rec;
@@ -175,7 +175,7 @@ TEST_CASE("an existing take is never overwritten without overwrite") {
   CHECK(rec.error().find("does not exist") != std::string::npos);
 
   // An avatar's file in the way is refused when that avatar's first frame comes.
-  { std::ofstream(dir / "other.avatar1.bvh") << "keep me\n"; }
+  { std::ofstream(dir / "other.avatar1.bvh", std::ios::binary) << "keep me\n"; }
   RecordRequest o;
   o.path = (dir / "other.bvh").string();
   REQUIRE(rec.start(o));

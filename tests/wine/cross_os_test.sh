@@ -32,7 +32,8 @@ serve_and_record() {
   local out=$work/$name.bvh log=$work/$name.log
   rm -f "$out" "$work/$name".*.bvh "$log" "$log.sender"
   # The sender holds its first frame until a client connects, sends the clip once, exits.
-  $sender "$clip" --port 0 --rate 1000 --wait --format "$format" >"$log.sender" 2>&1 &
+  # Every program runs under `timeout`: nothing here can outlive its test.
+  timeout 90 $sender "$clip" --port 0 --rate 1000 --wait --format "$format" >"$log.sender" 2>&1 &
   local sender_pid=$! port="" i
   for i in $(seq 600); do  # up to 60 s: a fresh Wine prefix starts slowly
     port=$(sed -n 's/^port \([0-9][0-9]*\).*/\1/p' "$log.sender" | head -n 1)
@@ -44,10 +45,12 @@ serve_and_record() {
   if [ -z "$port" ]; then
     ok=0; why="the sender printed no port"
   else
-    $recorder --headless --connect "127.0.0.1:$port" --record "$out" --duration 4 >"$log" 2>&1 ||
+    timeout 60 $recorder --headless --connect "127.0.0.1:$port" --record "$out" --duration 4 >"$log" 2>&1 ||
       { ok=0; why="the recorder exited $?: $(tr -d '\r' <"$log" | tail -n 3 | tr '\n' ' ')"; }
   fi
-  [ -z "$port" ] && kill "$sender_pid" 2>/dev/null
+  # A sender still waiting for a client (the recorder never connected) is stopped.
+  for i in $(seq 100); do kill -0 "$sender_pid" 2>/dev/null || break; sleep 0.1; done
+  kill "$sender_pid" 2>/dev/null
   wait "$sender_pid" 2>/dev/null || { [ $ok -eq 1 ] && ok=0 && why="the sender exited non-zero"; }
   if [ $ok -eq 1 ]; then
     if [ ! -f "$out" ]; then ok=0; why="no take at $out"

@@ -1,0 +1,18 @@
+// What a program asks of its process, the same on both systems: its arguments in UTF-8,
+// whether an output is a terminal, its id. Implemented in system_posix.cpp and
+// system_win32.cpp.
+#pragma once
+#include <cstdio>
+
+namespace mocap::platform {
+
+// Called first in main. Windows: standard output and error with LF line ends as on Linux
+// (the same bytes on both systems, so scripts and tests read one format), the console in
+// UTF-8, and argc/argv replaced by the wide command line in UTF-8 (the narrow argv is in
+// the ANSI code page: a name outside it would be lost). Elsewhere: nothing to do.
+void prepare_process(int& argc, char**& argv);
+
+bool is_terminal(std::FILE* stream);
+unsigned long process_id();
+
+}  // namespace mocap::platform
