@@ -63,16 +63,8 @@ std::string apply(app::ViewerOptions& o, std::string_view key, std::string_view 
 }  // namespace
 
 std::filesystem::path config_dir() {
-#ifdef _WIN32
-  // %APPDATA% (the roaming profile) is where Windows programs keep their settings.
-  if (const wchar_t* appdata = _wgetenv(L"APPDATA"); appdata && appdata[0] != L'\0')
-    return std::filesystem::path(appdata) / "mocap-viewer";
-#endif
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && xdg[0] == '/')
-    return std::filesystem::path(xdg) / "mocap-viewer";
-  if (const char* home = std::getenv("HOME"); home && home[0] != '\0')
-    return std::filesystem::path(home) / ".config" / "mocap-viewer";
-  return {};
+  const std::filesystem::path root = platform::user_config_root();
+  return root.empty() ? root : root / "mocap-viewer";
 }
 
 SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions& options) {

@@ -12,12 +12,6 @@
 
 namespace mocap::test {
 
-#ifdef _WIN32
-inline constexpr bool kPosix = false;
-#else
-inline constexpr bool kPosix = true;
-#endif
-
 // `dir/name` with the system's program suffix, in the system's separators (cmd.exe reads
 // a leading '/' as an option, so Windows gets backslashes).
 inline std::filesystem::path program_path(const std::filesystem::path& dir,

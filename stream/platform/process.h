@@ -1,8 +1,9 @@
 // What a program asks of its process, the same on both systems: its arguments in UTF-8,
-// whether an output is a terminal, its id. Implemented in system_posix.cpp and
+// whether an output is a terminal, its id, where settings go. Implemented in system_posix.cpp and
 // system_win32.cpp.
 #pragma once
 #include <cstdio>
+#include <filesystem>
 
 namespace mocap::platform {
 
@@ -13,6 +14,9 @@ namespace mocap::platform {
 void prepare_process(int& argc, char**& argv);
 
 bool is_terminal(std::FILE* stream);
+// Where the user's programs keep their settings: %APPDATA% on Windows; $XDG_CONFIG_HOME (an
+// absolute path), else $HOME/.config elsewhere. Empty when none is set.
+std::filesystem::path user_config_root();
 unsigned long process_id();
 
 }  // namespace mocap::platform

@@ -1,10 +1,11 @@
 // POSIX side of stream/platform/: open/fstat/read for whole files, open(O_EXCL)/pwrite/
-// fsync/close for takes, and the process's few questions (isatty, getpid).
+// fsync/close for takes, and the process's few questions (isatty, getpid, XDG folders).
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 
 #include "stream/platform/native_file.h"
@@ -102,6 +103,13 @@ bool close(File file, std::string& error) {
 }  // namespace native
 
 void prepare_process(int&, char**&) {}
+
+std::filesystem::path user_config_root() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && xdg[0] == '/') return xdg;
+  if (const char* home = std::getenv("HOME"); home && home[0] != '\0')
+    return std::filesystem::path(home) / ".config";
+  return {};
+}
 
 bool is_terminal(std::FILE* stream) {
   return ::isatty(::fileno(stream)) != 0;

@@ -13,6 +13,7 @@
 #include <shellapi.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -180,6 +181,13 @@ void prepare_process(int& argc, char**& argv) {
   pointers.push_back(nullptr);
   argc = count;
   argv = pointers.data();
+}
+
+std::filesystem::path user_config_root() {
+  // %APPDATA% (the roaming profile) is where Windows programs keep their settings.
+  if (const wchar_t* appdata = _wgetenv(L"APPDATA"); appdata && appdata[0] != L'\0')
+    return std::filesystem::path(appdata);
+  return {};
 }
 
 bool is_terminal(std::FILE* stream) {
