@@ -11,7 +11,8 @@
 #include <sstream>
 #include <system_error>
 
-#include <unistd.h>
+#include "stream/platform/file_io.h"
+#include "stream/platform/process.h"
 
 namespace mocap {
 namespace {
@@ -62,16 +63,8 @@ std::string apply(app::ViewerOptions& o, std::string_view key, std::string_view 
 }  // namespace
 
 std::filesystem::path config_dir() {
-#ifdef _WIN32
-  // %APPDATA% (the roaming profile) is where Windows programs keep their settings.
-  if (const wchar_t* appdata = _wgetenv(L"APPDATA"); appdata && appdata[0] != L'\0')
-    return std::filesystem::path(appdata) / "mocap-viewer";
-#endif
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && xdg[0] == '/')
-    return std::filesystem::path(xdg) / "mocap-viewer";
-  if (const char* home = std::getenv("HOME"); home && home[0] != '\0')
-    return std::filesystem::path(home) / ".config" / "mocap-viewer";
-  return {};
+  const std::filesystem::path root = platform::user_config_root();
+  return root.empty() ? root : root / "mocap-viewer";
 }
 
 std::filesystem::path expand_home(const std::string& path) {
@@ -92,15 +85,15 @@ SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions
   if (!std::filesystem::exists(path, ec)) return result;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    result.warnings.push_back(path.string() + ": cannot be read (" + std::strerror(errno) +
-                              "); using defaults");
+    result.warnings.push_back(platform::utf8_string(path) + ": cannot be read (" +
+                              std::strerror(errno) + "); using defaults");
     return result;
   }
   result.found = true;
   std::vector<std::string> recent;
   std::string line;
   std::size_t number = 0;
-  const std::string name = path.filename().string();
+  const std::string name = platform::utf8_string(path.filename());
   while (std::getline(in, line)) {
     ++number;
     const std::string_view text = trim(line);
@@ -142,7 +135,7 @@ std::string settings_text(const app::ViewerOptions& o) {
 bool save_settings(const app::ViewerOptions& options, const std::filesystem::path& path,
                    std::string* error) {
   auto fail = [&](const std::string& what) {
-    if (error) *error = path.string() + ": " + what;
+    if (error) *error = platform::utf8_string(path) + ": " + what;
     return false;
   };
   std::error_code ec;
@@ -152,7 +145,7 @@ bool save_settings(const app::ViewerOptions& options, const std::filesystem::pat
   }
   // The temporary sits beside the target so that rename() replaces it atomically.
   std::filesystem::path temp = path;
-  temp += ".tmp." + std::to_string(::getpid());
+  temp += ".tmp." + std::to_string(platform::process_id());
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     if (!out) return fail(std::string("cannot write: ") + std::strerror(errno));
@@ -174,7 +167,7 @@ bool save_settings(const app::ViewerOptions& options, const std::filesystem::pat
 
 std::optional<std::filesystem::path> settings_path_for(const app::ViewerOptions& o) {
   if (o.no_config || o.headless || !o.screenshot.empty()) return std::nullopt;
-  if (!o.config.empty()) return std::filesystem::path(o.config);
+  if (!o.config.empty()) return platform::utf8_path(o.config);
   if (config_dir().empty()) return std::nullopt;
   return default_settings_path();
 }
