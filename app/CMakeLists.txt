@@ -16,13 +16,18 @@ add_library(mocap_app_demo STATIC demo_source.cpp)
 target_include_directories(mocap_app_demo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_app_demo PUBLIC mocap_stream mocap_assets PRIVATE mocap_warnings)
 
+# The one Ctrl+C / SIGTERM flag of the long one-shot commands (headless record, exports).
+add_library(mocap_interrupt STATIC interrupt.cpp)
+target_include_directories(mocap_interrupt PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mocap_interrupt PRIVATE mocap_warnings)
+
 # Clips and contact sheets without GL: FFmpeg encoding of RGBA frames (H.264/MP4, GIF with a
 # palette, VP9/WebM), the encoder thread, the contact sheet's grid, the progress bar.
 if(MOCAP_BUILD_VIDEO)
   add_library(mocap_video STATIC video_encoder.cpp gif_palette.cpp video_encode_thread.cpp
-                                 contact_sheet.cpp progress_bar.cpp interrupt.cpp)
+                                 contact_sheet.cpp progress_bar.cpp)
   target_include_directories(mocap_video PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(mocap_video PUBLIC Threads::Threads PRIVATE PkgConfig::FFMPEG
+  target_link_libraries(mocap_video PUBLIC Threads::Threads mocap_interrupt PRIVATE PkgConfig::FFMPEG
                                                                     mocap_warnings)
 endif()
 
@@ -36,11 +41,11 @@ add_executable(mocap-viewer viewer_main.cpp viewer_info.cpp viewer_export.cpp vi
                             viewer_window.cpp viewer_docs.cpp)
 target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_app_demo mocap_app_options mocap_docs
-                                           mocap_warnings)
+                                           mocap_interrupt mocap_warnings)
 if(MOCAP_BUILD_VIEWER)
   # The window session's logic (playback, background opens, settings) and the live wiring,
   # shared with the tests.
-  add_library(mocap_app STATIC playback_source.cpp live_source.cpp session.cpp)
+  add_library(mocap_app STATIC playback_source.cpp live_source.cpp session.cpp window_export.cpp)
   target_include_directories(mocap_app PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(mocap_app PUBLIC mocap_viewer mocap_stream mocap_app_demo mocap_app_options
                                          Threads::Threads PRIVATE mocap_warnings)

@@ -1,5 +1,6 @@
-// Ctrl+C (SIGINT) and SIGTERM during a long export: the handler only sets a flag, the export
-// loop sees it, deletes its part file and exits 130, so no half-written output is left.
+// Ctrl+C (SIGINT) and SIGTERM during a long one-shot command, the one handler of
+// mocap-viewer: it only sets a flag. An export loop sees it, deletes its part file and exits
+// 130, so no half-written output is left; a headless record stops and closes its takes.
 #pragma once
 
 namespace mocap::app {

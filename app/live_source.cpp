@@ -321,31 +321,8 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
       v.layout = std::to_string(s.value_count) + " values: no Neuron layout (not shown)";
   }
 
+  fill_avatar_rows(s, v);
   char text[160];
-  std::size_t avatars = 0;
-  for (const AvatarInfo& a : s.avatars) avatars += a.seen ? 1 : 0;
-  const RecorderStatus& rec = s.recorder;
-  v.avatars.resize(avatars + rec.take_count);
-  row = 0;
-  for (std::size_t a = 0; a < s.avatars.size(); ++a) {
-    const AvatarInfo& info = s.avatars[a];
-    if (!info.seen) continue;
-    const int n = std::snprintf(text, sizeof text, "%zu: %s, %.1f frames/s, %llu frames, %u values",
-                                a, info.name[0] ? info.name.data() : "(no name)", rates_.hz(a),
-                                static_cast<unsigned long long>(info.frames), info.value_count);
-    v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
-  }
-  // Each take of the recording, where the operator looks: its avatar, count and trouble.
-  for (std::uint32_t i = 0; i < rec.take_count; ++i) {
-    const TakeStatus& t = rec.takes[i];
-    const char* name = std::strrchr(t.path.data(), '/');
-    const int n = std::snprintf(
-        text, sizeof text, "take %s (avatar %u): %llu frames, %llu on disk%s%s",
-        name ? name + 1 : t.path.data(), t.avatar, static_cast<unsigned long long>(t.frames),
-        static_cast<unsigned long long>(t.frames_on_disk), t.overflow ? ", FRAMES REFUSED" : "",
-        t.error[0] ? ", FAILED" : "");
-    v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
-  }
   if (s.stall == Stall::NoBytes) {
     v.reason.assign("stalled: no bytes for 1 s");
   } else if (s.stall == Stall::NoValidFrames) {
@@ -365,6 +342,40 @@ void LiveSource::fill_view(const ClientStatus& s, viewer::ConnectionView& v) {
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals - shown),
       s.inter_arrival_ms.begin() + static_cast<std::ptrdiff_t>(arrivals));
 
+  fill_recording(s, v);
+}
+
+// One line per avatar seen and per take of the recording, where the operator looks.
+void LiveSource::fill_avatar_rows(const ClientStatus& s, viewer::ConnectionView& v) {
+  char text[160];
+  std::size_t avatars = 0;
+  for (const AvatarInfo& a : s.avatars) avatars += a.seen ? 1 : 0;
+  const RecorderStatus& rec = s.recorder;
+  v.avatars.resize(avatars + rec.take_count);
+  std::size_t row = 0;
+  for (std::size_t a = 0; a < s.avatars.size(); ++a) {
+    const AvatarInfo& info = s.avatars[a];
+    if (!info.seen) continue;
+    const int n = std::snprintf(text, sizeof text, "%zu: %s, %.1f frames/s, %llu frames, %u values",
+                                a, info.name[0] ? info.name.data() : "(no name)", rates_.hz(a),
+                                static_cast<unsigned long long>(info.frames), info.value_count);
+    v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
+  }
+  // Each take of the recording, where the operator looks: its avatar, count and trouble.
+  for (std::uint32_t i = 0; i < rec.take_count; ++i) {
+    const TakeStatus& t = rec.takes[i];
+    const char* name = std::strrchr(t.path.data(), '/');
+    const int n = std::snprintf(
+        text, sizeof text, "take %s (avatar %u): %llu frames, %llu on disk%s%s",
+        name ? name + 1 : t.path.data(), t.avatar, static_cast<unsigned long long>(t.frames),
+        static_cast<unsigned long long>(t.frames_on_disk), t.overflow ? ", FRAMES REFUSED" : "",
+        t.error[0] ? ", FAILED" : "");
+    v.avatars[row++].assign(text, static_cast<std::size_t>(std::clamp(n, 0, 159)));
+  }
+}
+
+// The recording: state, counts, errors, and the take to offer once it is closed.
+void LiveSource::fill_recording(const ClientStatus& s, viewer::ConnectionView& v) {
   const RecorderStatus& r = s.recorder;
   v.recording = r.recording || r.waiting_for_layout;
   v.record_waiting = r.waiting_for_layout;

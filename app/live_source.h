@@ -109,6 +109,8 @@ class LiveSource {
 
  private:
   void fill_view(const ClientStatus& status, viewer::ConnectionView& view);
+  void fill_avatar_rows(const ClientStatus& s, viewer::ConnectionView& v);
+  void fill_recording(const ClientStatus& s, viewer::ConnectionView& v);
   void name_target(const ClientStatus& status, std::string& out) const;
   void connect_now();
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace mocap::app {
 
@@ -13,7 +14,10 @@ ProgressBar::ProgressBar(std::string label, long long total, std::FILE* out)
       out_(out),
       terminal_(isatty(fileno(out)) != 0),
       start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_) {
+  if (const char* steps = std::getenv("MOCAP_PROGRESS_STEPS"))
+    steps_ = std::clamp(std::atoi(steps), 1, 1000);
+}
 
 double ProgressBar::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -33,9 +37,9 @@ void ProgressBar::update(long long done) {
     draw();
     return;
   }
-  const int tenth = static_cast<int>(done_ * 10 / total_);
-  if (tenth == last_tenth_) return;
-  last_tenth_ = tenth;
+  const int step = static_cast<int>(done_ * steps_ / total_);
+  if (step == last_step_) return;
+  last_step_ = step;
   draw();
 }
 
@@ -54,7 +58,7 @@ void ProgressBar::finish() {
   if (terminal_) {
     draw();
     std::fputc('\n', out_);
-  } else if (last_tenth_ != static_cast<int>(done_ * 10 / total_)) {
+  } else if (last_step_ != static_cast<int>(done_ * steps_ / total_)) {
     draw();
   }
   std::fflush(out_);

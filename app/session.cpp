@@ -268,6 +268,11 @@ bool Session::apply_file_units(const viewer::ViewerSettings& settings) {
 
 bool Session::update(double dt, viewer::ViewerSettings& settings) {
   finish_background_load(settings);
+  if (export_.running()) {
+    std::string done;
+    export_.poll(scene_.export_job, done);
+    if (!done.empty()) scene_.file.message = done;
+  }
   step_playback(dt);
   const bool rescaled = apply_file_units(settings);  // another size: frame it again
   // New live frames: the curves and the trail follow them (at their receive time).
@@ -306,6 +311,11 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
   if (req.cancel_load) loader_.cancel();
   if (req.open_cut_short) answer_cut_short(*req.open_cut_short, settings);
   if (req.export_csv) export_csv(scene_, playback_, *req.export_csv, scene_.file.message);
+  if (req.export_clip && playback_.has_clip())
+    export_.start(export_program_,
+                  export_arguments(options_, settings, playback_, scene_, *req.export_clip),
+                  req.export_clip->path, scene_.export_job);
+  if (req.cancel_export) export_.cancel();
   if (req.trail_joint) {
     scene_.trail.avatar = scene_.curve_avatar;  // the trail is chosen in the Curves panel
     scene_.trail.joint = *req.trail_joint;

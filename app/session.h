@@ -13,6 +13,7 @@
 #include "app/playback_source.h"
 #include "app/settings.h"
 #include "app/viewer_options.h"
+#include "app/window_export.h"
 #include "viewer/scene.h"
 #include "viewer/viewer_types.h"
 
@@ -48,9 +49,13 @@ class Session {
   void save(const viewer::ViewerSettings& settings) const;
 
   viewer::Scene& scene() { return scene_; }
+  const viewer::Scene& scene() const { return scene_; }
   viewer::ConnectionView& connection() { return connection_; }
   LiveSource* live() { return live_.get(); }
   PlaybackSource& playback() { return playback_; }  // --video, --contact-sheet
+  // The program File > Export runs for a clip or a contact sheet: this one (a test names
+  // the real mocap-viewer, being itself another program).
+  void set_export_program(std::string path) { export_program_ = std::move(path); }
 
  private:
   void finish_background_load(viewer::ViewerSettings& settings);
@@ -77,6 +82,8 @@ class Session {
   PlaybackSource playback_;
   std::unique_ptr<LiveSource> live_;
   BackgroundLoad loader_;
+  WindowExport export_;  // File > Export of a clip or contact sheet, beside the window
+  std::string export_program_ = own_program_path();
   // A file cut short, read but not installed until the user says so.
   struct PendingFile {
     Clip clip;

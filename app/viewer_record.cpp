@@ -3,7 +3,6 @@
 // take file. Exit 0 only if every take was written, closed and holds a frame.
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -11,6 +10,7 @@
 #include <thread>
 
 #include "app/demo_source.h"
+#include "app/interrupt.h"
 #include "app/viewer_options.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
@@ -20,11 +20,6 @@
 namespace mocap::app {
 
 namespace {
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_interrupt(int) {
-  g_interrupted = true;
-}
-
 using ull = unsigned long long;
 
 void print_decoder_errors(const DecoderStats& d, std::FILE* out) {
@@ -197,8 +192,7 @@ int run_headless_record(const ViewerOptions& o) {
     config.transport = Transport::Tcp;
   }
 
-  std::signal(SIGINT, on_interrupt);
-  std::signal(SIGTERM, on_interrupt);
+  catch_interrupts();
   StreamClient::Options options;
   options.config = config;
   options.connect_on_start = false;  // recording first: the first frame is in the take
@@ -213,7 +207,7 @@ int run_headless_record(const ViewerOptions& o) {
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(o.duration));
   Progress progress;
-  while (!g_interrupted && (o.duration <= 0.0 || std::chrono::steady_clock::now() < deadline)) {
+  while (!interrupted() && (o.duration <= 0.0 || std::chrono::steady_clock::now() < deadline)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     progress.report(client.status());
   }

@@ -44,9 +44,9 @@ bool start_panels(const ViewerOptions& o, viewer::PanelSet& panels, std::string&
   // room beside the left column: it starts closed there (B, or View > Bones, opens it).
   const std::string window_panels =
       std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
-  const std::string list = !o.panels.empty()       ? o.panels
-                           : o.renders_to_file()   ? std::string("none")
-                                                   : window_panels;
+  const std::string list = !o.panels.empty()     ? o.panels
+                           : o.renders_to_file() ? std::string("none")
+                                                 : window_panels;
   if (!viewer::parse_panels(list, panels, error)) {
     error = "--panels: " + error;
     return false;
@@ -98,9 +98,38 @@ int write_screenshot(Session& session, viewer::Viewer& view, const ViewerOptions
   return 0;
 }
 
+// MOCAP_TEST_STATE=FILE: after every frame whose state changed, FILE holds one line of what
+// an operator would see (Viewer::ui_state, the file loading, the source), replaced whole
+// (written aside, renamed), so a script driving the window waits for a state instead of
+// sleeping a guessed time (tests/golden/open_dialog_keys_test.sh).
+class TestStateFile {
+ public:
+  TestStateFile() {
+    if (const char* p = std::getenv("MOCAP_TEST_STATE"); p && *p) path_ = p;
+  }
+  void write(const Session& session, const viewer::Viewer& view) {
+    if (path_.empty()) return;
+    const viewer::Scene& scene = session.scene();
+    std::string line = view.ui_state() + " loading=" + (scene.file.loading ? "1" : "0") +
+                       " source=" + scene.source;
+    if (line == last_) return;
+    last_ = line;
+    const std::string aside = path_ + ".part";
+    if (std::FILE* f = std::fopen(aside.c_str(), "w")) {
+      std::fprintf(f, "%s\n", line.c_str());
+      std::fclose(f);
+      std::rename(aside.c_str(), path_.c_str());
+    }
+  }
+
+ private:
+  std::string path_, last_;
+};
+
 // The window's frame loop: the session's sources, the viewer's frame, the viewer's
 // requests. --duration S closes the window by itself (smoke tests of the window path).
 void run_window(Session& session, viewer::Viewer& view, double duration) {
+  TestStateFile state;
   // MOCAP_TEST_FRAME_MS: every frame takes at least this long, so tests can drive the real
   // window at a low frame rate (input that must not be lost between two frames).
   const char* slow = std::getenv("MOCAP_TEST_FRAME_MS");
@@ -120,6 +149,7 @@ void run_window(Session& session, viewer::Viewer& view, double duration) {
         view.frame(session.scene(), session.connection(), static_cast<float>(dt));
     if (req.quit) break;
     session.apply(req, view.settings());
+    state.write(session, view);
     if (min_frame.count() > 0) std::this_thread::sleep_until(now + min_frame);
   }
 }
@@ -171,8 +201,8 @@ int run_viewer(const ViewerOptions& command_line) {
     view.select(session.scene(), 0, session.scene().selected_joint);
   if (const int rc = session.start_live(o, view.settings())) return rc;
   if (wants_frame_export(o))
-    return run_frame_export(o, {view, session.scene(), session.playback(), session.live(),
-                                session.connection()});
+    return run_frame_export(
+        o, {view, session.scene(), session.playback(), session.live(), session.connection()});
   if (!o.screenshot.empty()) return write_screenshot(session, view, o);
   run_window(session, view, o.duration);
   session.save(view.settings());

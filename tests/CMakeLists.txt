@@ -71,6 +71,14 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
     set_tests_properties("golden: window: every short key tap counts at 10 fps" PROPERTIES
       LABELS golden TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS: every tap counted")
+    # The Open dialog from the keyboard alone, in the real window under Xvfb (xdotool); each
+    # key waits for the state the window reports, not for a guessed time.
+    add_test(NAME "golden: window: the Open dialog works from the keyboard"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/open_dialog_keys_test.sh
+                     $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output
+                     ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh)
+    set_tests_properties("golden: window: the Open dialog works from the keyboard" PROPERTIES
+      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works from the keyboard")
     # Host, port and protocol across three runs of the window: --connect, plain, --demo.
     add_test(NAME "golden: window: connection settings persist and a plain start connects"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/connection_settings_test.sh

@@ -212,7 +212,12 @@ void BoneTable::draw(PanelContext& ctx) {
   const int avatar_index =
       std::clamp(scene.selected_avatar, 0, static_cast<int>(scene.avatars.size()) - 1);
   const Avatar& av = scene.avatars[static_cast<std::size_t>(avatar_index)];
-  filter_.Draw(av.neuron ? "filter (name, short name, sensor)" : "filter (name)", 220.0f);
+  // The whole width, the words as a hint inside it: a narrow column cuts nothing off.
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::InputTextWithHint("##filter",
+                               av.neuron ? "filter: name, short name, sensor" : "filter: name",
+                               filter_.InputBuf, IM_ARRAYSIZE(filter_.InputBuf)))
+    filter_.Build();
   const Shape shape = shape_of(av, ctx.settings);
   ImGui::SameLine();
   ImGui::TextDisabled(shape.any_position ? "| degrees, %s" : "| degrees",

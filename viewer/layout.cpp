@@ -26,8 +26,6 @@ void ScreenLayout::update(glm::ivec2 display, const PanelSet& panels) {
   const float W = display_.x, H = display_.y;
   menu_h_ = panels.menu ? ImGui::GetFrameHeight() : 0.0f;
   status_h_ = ImGui::GetFrameHeight() + 8.0f;
-  timeline_h_ =
-      ImGui::GetFrameHeightWithSpacing() * 2.0f + ImGui::GetStyle().WindowPadding.y * 2.0f;
   has_left_ = panels.connection || panels.settings;
   has_right_ = panels.bones || panels.help;
   has_bottom_ = panels.timeline || panels.curves;
@@ -47,6 +45,10 @@ void ScreenLayout::update(glm::ivec2 display, const PanelSet& panels) {
   left_w_ = std::floor(left_w_);
   right_w_ = std::floor(right_w_);
   const float left_end = has_left_ ? left_w_ + kGap : 0.0f;
+  // The timeline's options row wraps onto a third row in a strip narrower than it.
+  const float timeline_rows = W - left_end >= kTimelineOneRowWidth ? 2.0f : 3.0f;
+  timeline_h_ =
+      ImGui::GetFrameHeightWithSpacing() * timeline_rows + ImGui::GetStyle().WindowPadding.y * 2.0f;
   const float min_view = std::max(120.0f, 0.3f * W);
   const float spare = W - left_end - (has_right_ ? right_w_ + kGap : 0.0f) - min_view;
   if (spare < 0) right_w_ = std::max(0.0f, right_w_ + spare);
@@ -109,6 +111,12 @@ float ScreenLayout::place_bottom(float x0, float bottom) {
   bottom_splitter_ = Rect{};
   if (!has_bottom_) return bottom;
   const float w = display_.x - x0;
+  // Always a splitter above the strip: it carries the collapse button, and drags the
+  // curves' height when they are open.
+  if (sizes_.bottom_collapsed) {
+    bottom_splitter_ = Rect{x0, bottom - kGap, w, kGap};
+    return bottom - kGap;
+  }
   float y = bottom;
   if (panels_.timeline) {
     y -= timeline_h_;
@@ -117,10 +125,9 @@ float ScreenLayout::place_bottom(float x0, float bottom) {
   if (panels_.curves) {
     y -= curves_h_;
     curves = Rect{x0, y, w, curves_h_};
-    bottom_splitter_ = Rect{x0, y - kGap, w, kGap};
-    y -= kGap;
   }
-  return y;
+  bottom_splitter_ = Rect{x0, y - kGap, w, kGap};
+  return y - kGap;
 }
 
 bool begin_docked(const char* name, bool* open, const Rect& r, int extra_flags) {
@@ -150,20 +157,31 @@ float splitter(const char* id, const Rect& r, int axis, int arrow, bool& clicked
   clicked = false;
   if (ImGui::Begin(id, nullptr, flags)) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
+    // The collapse button sits at the splitter's start: its top (a column's splitter) or
+    // its left end (the strip's).
     const float button = arrow >= 0 ? 28.0f : 0.0f;
     if (arrow >= 0) {
-      clicked = ImGui::InvisibleButton("##collapse", ImVec2(r.w, button));
+      const ImVec2 bs = axis == 0 ? ImVec2(r.w, button) : ImVec2(button, r.h);
+      clicked = ImGui::InvisibleButton("##collapse", bs);
       const bool hot = ImGui::IsItemHovered();
-      const ImVec2 c(r.x + r.w * 0.5f, r.y + button * 0.5f);
-      dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + r.w, r.y + button),
+      const ImVec2 c(r.x + bs.x * 0.5f, r.y + bs.y * 0.5f);
+      dl->AddRectFilled(ImVec2(r.x, r.y), ImVec2(r.x + bs.x, r.y + bs.y),
                         hot ? IM_COL32(90, 110, 140, 255) : IM_COL32(60, 66, 78, 255), 2.0f);
       const float a = 3.0f;
-      const float d = arrow == ImGuiDir_Left ? -a : a;
-      dl->AddTriangleFilled(ImVec2(c.x + d, c.y), ImVec2(c.x - d, c.y - a - 1),
-                            ImVec2(c.x - d, c.y + a + 1), IM_COL32(220, 220, 220, 255));
+      const ImU32 white = IM_COL32(220, 220, 220, 255);
+      if (axis == 0) {
+        const float d = arrow == ImGuiDir_Left ? -a : a;
+        dl->AddTriangleFilled(ImVec2(c.x + d, c.y), ImVec2(c.x - d, c.y - a - 1),
+                              ImVec2(c.x - d, c.y + a + 1), white);
+      } else {
+        const float d = arrow == ImGuiDir_Up ? -a : a;
+        dl->AddTriangleFilled(ImVec2(c.x, c.y + d), ImVec2(c.x - a - 1, c.y - d),
+                              ImVec2(c.x + a + 1, c.y - d), white);
+      }
+      if (axis == 1) ImGui::SameLine(0, 0);
     }
-    const ImVec2 size =
-        axis == 0 ? ImVec2(r.w, std::max(1.0f, r.h - button)) : ImVec2(std::max(1.0f, r.w), r.h);
+    const ImVec2 size = axis == 0 ? ImVec2(r.w, std::max(1.0f, r.h - button))
+                                  : ImVec2(std::max(1.0f, r.w - button), r.h);
     ImGui::InvisibleButton("##drag", size);
     const bool active = ImGui::IsItemActive(), hot = ImGui::IsItemHovered();
     if (active || hot)
@@ -200,8 +218,10 @@ void ScreenLayout::draw_splitters() {
     if (d != 0.0f && !sizes_.right_collapsed) sizes_.right = right_w_ - d;
   }
   if (!bottom_splitter_.empty()) {
-    const float d = splitter("##split_bottom", bottom_splitter_, 1, -1, clicked);
-    if (d != 0.0f) sizes_.bottom = curves_h_ - d;
+    const float d = splitter("##split_bottom", bottom_splitter_, 1,
+                             sizes_.bottom_collapsed ? ImGuiDir_Up : ImGuiDir_Down, clicked);
+    if (clicked) sizes_.bottom_collapsed = !sizes_.bottom_collapsed;
+    if (d != 0.0f && panels_.curves && !sizes_.bottom_collapsed) sizes_.bottom = curves_h_ - d;
   }
   if (!inner_splitter_.empty()) {
     const float d = splitter("##split_inner", inner_splitter_, 1, -1, clicked);
@@ -230,13 +250,14 @@ void ScreenLayout::register_ini_handler() {
     if (std::sscanf(line, "LeftSplit=%f", &f) == 1) s.left_split = f;
     if (std::sscanf(line, "LeftCollapsed=%d", &i) == 1) s.left_collapsed = i != 0;
     if (std::sscanf(line, "RightCollapsed=%d", &i) == 1) s.right_collapsed = i != 0;
+    if (std::sscanf(line, "BottomCollapsed=%d", &i) == 1) s.bottom_collapsed = i != 0;
   };
   h.WriteAllFn = [](ImGuiContext*, ImGuiSettingsHandler* self, ImGuiTextBuffer* out) {
     const DockSizes& s = static_cast<ScreenLayout*>(self->UserData)->sizes_;
     out->appendf("[Layout][Dock]\nLeft=%.0f\nRight=%.0f\nBottom=%.0f\nLeftSplit=%.3f\n", s.left,
                  s.right, s.bottom, s.left_split);
-    out->appendf("LeftCollapsed=%d\nRightCollapsed=%d\n\n", s.left_collapsed ? 1 : 0,
-                 s.right_collapsed ? 1 : 0);
+    out->appendf("LeftCollapsed=%d\nRightCollapsed=%d\nBottomCollapsed=%d\n\n",
+                 s.left_collapsed ? 1 : 0, s.right_collapsed ? 1 : 0, s.bottom_collapsed ? 1 : 0);
   };
   ImGui::GetCurrentContext()->SettingsHandlers.push_back(h);
 }

@@ -2,7 +2,8 @@
 // (ImGui 1.86 has no docking): a left column (Connection over Settings), a right column
 // (Help over the bone table), a bottom strip (curves over the timeline) under the view and
 // the right column, the status line along the bottom. The 3D view is exactly the area no
-// panel covers. The user drags the splitters between them and collapses the columns; those
+// panel covers. The user drags the splitters between them and collapses the columns and
+// the strip; those
 // sizes persist in imgui.ini and are clamped to the window every frame, so a layout saved
 // in a large window still fits a small one.
 #pragma once
@@ -24,11 +25,14 @@ struct DockSizes {
   float left = -1, right = -1, bottom = -1;  // column widths, the curves' height
   float left_split = 0.55f;                  // Connection's share of the left column
   bool left_collapsed = false, right_collapsed = false;
+  bool bottom_collapsed = false;  // the strip (curves and timeline) folded to its splitter
 };
 
 class ScreenLayout {
  public:
   static constexpr float kSplitter = 8.0f;  // thickness of a splitter (and a collapsed column)
+  // The timeline's second row (speed ... in/out) in one line needs this much width.
+  static constexpr float kTimelineOneRowWidth = 860.0f;
 
   // Needs a current ImGui frame (the heights follow the font and the style).
   void update(glm::ivec2 display, const PanelSet& panels);
@@ -51,6 +55,7 @@ class ScreenLayout {
            p.y <= view_rect_.y + view_rect_.w;
   }
   DockSizes& sizes() { return sizes_; }
+  const DockSizes& sizes() const { return sizes_; }
 
  private:
   void place_left(float top, float bottom);

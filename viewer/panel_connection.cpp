@@ -35,7 +35,7 @@ void ConnectionPanel::draw(PanelContext& ctx) {
   ImGui::TextColored(state_colour, "%.*s", static_cast<int>(to_string(c.state).size()),
                      to_string(c.state).data());
   if (!c.available) {
-    ImGui::SameLine();
+    flow(ImGui::CalcTextSize("(no live client in this run)").x);
     ImGui::TextDisabled("(no live client in this run)");
   }
   if (!c.error.empty()) {
@@ -63,7 +63,10 @@ void ConnectionPanel::draw(PanelContext& ctx) {
     ImGui::TextDisabled("avatars: none");
   } else {
     ImGui::TextUnformatted("avatars:");
-    for (const std::string& a : c.avatars) ImGui::BulletText("%s", a.c_str());
+    for (const std::string& a : c.avatars) {  // wrapped: a long name or path is never cut off
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", a.c_str());
+    }
   }
   if (c.available) draw_sensor_flags(c);
   if (c.available) draw_recording_details(ctx);
@@ -79,10 +82,12 @@ void ConnectionPanel::draw_endpoint(PanelContext& ctx) {
                     c.state == ConnectionView::State::Retrying;
   const int enter_key = ImGui::GetKeyIndex(ImGuiKey_Enter);
   bool enter = false;
+  ImGui::SetNextItemWidth(width_before_label("record to"));
   if (ImGui::InputText("host", host_buffer_, sizeof host_buffer_,
                        ImGuiInputTextFlags_EnterReturnsTrue))
     enter = true;
   if (ImGui::IsItemEdited() || enter) requests.host = host_buffer_;
+  ImGui::SetNextItemWidth(width_before_label("record to"));
   if (ImGui::InputInt("port", &port_value_, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue)) {
     port_value_ = std::clamp(port_value_, 1, 65535);
     requests.port = port_value_;
@@ -90,9 +95,9 @@ void ConnectionPanel::draw_endpoint(PanelContext& ctx) {
   }
   int protocol = c.udp ? 1 : 0;
   if (ImGui::RadioButton("TCP", &protocol, 0)) requests.udp = false;
-  ImGui::SameLine();
+  flow(choice_width("UDP"));
   if (ImGui::RadioButton("UDP", &protocol, 1)) requests.udp = true;
-  ImGui::SameLine(0, 20);
+  flow(button_width("Disconnect") + 12.0f);
   if (!live) {
     if (ImGui::Button("Connect")) requests.connect = true;
   } else if (ImGui::Button("Disconnect")) {
@@ -116,7 +121,7 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
     }
   } else {
     if (ImGui::Button("Stop recording", ImVec2(130, 0))) ctx.requests.record_stop = true;
-    ImGui::SameLine();
+    flow(ImGui::CalcTextSize("REC 00:00:00  00000 frames").x);
     const auto s = static_cast<long long>(c.record_elapsed_s);
     if (c.record_waiting)
       ImGui::TextColored(ImVec4(1, 0.35f, 0.35f, 1), "REC (waiting for a frame)");
@@ -125,6 +130,7 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
                          s / 3600, s / 60 % 60, s % 60,
                          static_cast<unsigned long long>(c.record_frames));
   }
+  ImGui::SetNextItemWidth(width_before_label("record to"));
   ImGui::InputText("record to", record_buffer_, sizeof record_buffer_);
 }
 
@@ -135,7 +141,7 @@ void ConnectionPanel::draw_live_state(const ConnectionView& c) {
     ImGui::PopStyleColor();
   }
   if (c.state == ConnectionView::State::Retrying && c.retry_in_s >= 0.0) {
-    ImGui::SameLine();
+    flow(ImGui::CalcTextSize("next try in 00.0 s").x);
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "next try in %.1f s", c.retry_in_s);
   }
   if (c.since_last_frame_s < 0.0) {
@@ -145,7 +151,7 @@ void ConnectionPanel::draw_live_state(const ConnectionView& c) {
     const bool stale = c.stalled || c.since_last_frame_s > 0.5;
     if (c.stalled) {
       ImGui::TextColored(ImVec4(1, 0.45f, 0.3f, 1), "STALLED: connected, no data");
-      ImGui::SameLine();
+      flow(ImGui::CalcTextSize("last frame 00.00 s ago").x);
     }
     ImGui::TextColored(stale ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
                        "last frame %.2f s ago", c.since_last_frame_s);
@@ -153,11 +159,14 @@ void ConnectionPanel::draw_live_state(const ConnectionView& c) {
 }
 
 void ConnectionPanel::draw_network_health(const ConnectionView& c) {
-  ImGui::SameLine();
   const bool trouble = c.late_frames > 0 || c.missing_frames > 0;
-  ImGui::TextColored(trouble ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
-                     "| late %llu  missing %llu", static_cast<unsigned long long>(c.late_frames),
-                     static_cast<unsigned long long>(c.missing_frames));
+  char health[96];
+  std::snprintf(health, sizeof health, "| late %llu  missing %llu",
+                static_cast<unsigned long long>(c.late_frames),
+                static_cast<unsigned long long>(c.missing_frames));
+  flow(ImGui::CalcTextSize(health).x);
+  ImGui::TextColored(trouble ? ImVec4(1, 0.7f, 0.3f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1), "%s",
+                     health);
   if (c.inter_arrival_ms.empty()) return;
   // Inter-arrival times of the last frames: a flat line at the frame period is a healthy
   // stream; spikes are late frames (Wi-Fi, a busy sender), a comb is bursts.
@@ -201,8 +210,10 @@ void ConnectionPanel::draw_recording_details(PanelContext& ctx) {
     ImGui::PopStyleColor();
   }
   if (!c.recording && !c.last_take.empty()) {
-    ImGui::TextDisabled("last take: %s (%llu frames)", c.last_take.c_str(),
-                        static_cast<unsigned long long>(c.record_frames));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("last take: %s (%llu frames)", c.last_take.c_str(),
+                       static_cast<unsigned long long>(c.record_frames));
+    ImGui::PopStyleColor();
     if (ImGui::Button("Open take")) ctx.requests.open_take = c.last_take;
   }
 }

@@ -9,6 +9,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <utility>
 
 #include "viewer/panels.h"
 
@@ -136,79 +138,136 @@ void CurvesPanel::draw(PanelContext& ctx) {
     ImGui::End();
     return;
   }
-  // The curve bone: the selection, kept when it is cleared, held while pinned.
+  // The pinned bones, then the curve bone (the selection, kept when it is cleared) unless it
+  // is one of them.
   scene.update_curve_bone();
-  const int joint = scene.curve_joint;
-  if (joint < 0) {
+  Track tracks[Scene::kMaxPinnedCurves + 1];
+  int n = 0;
+  for (const Scene::PinnedCurve& p : scene.pinned_curves)
+    tracks[n++] = Track{p.avatar, p.joint, &p.history, true};
+  if (scene.curve_joint >= 0 && !scene.curve_pinned(scene.curve_avatar, scene.curve_joint))
+    tracks[n++] =
+        Track{scene.curve_avatar, scene.curve_joint,
+              scene.history_avatar == scene.curve_avatar && scene.history_joint == scene.curve_joint
+                  ? &scene.angle_history
+                  : nullptr,
+              false};
+  if (n == 0) {
     ImGui::TextDisabled("Select a bone (click it, or a row of the bone table).");
     ImGui::End();
     return;
   }
-  const Avatar* av = &scene.avatars[static_cast<std::size_t>(scene.curve_avatar)];
-  const Joint& j = av->skeleton.joints[static_cast<std::size_t>(joint)];
-  // Playback curves belong to avatar 0, the clip's.
-  const bool playback = scene.clip != nullptr && scene.curve_avatar == 0;
-  if (playback && (curves_clip_ != scene.clip || curves_frames_ != scene.clip->frame_count ||
-                   curves_joint_ != joint)) {
-    clip_curves_ = extract_rotation_curves(*scene.clip, static_cast<std::size_t>(joint), true);
+  if (curves_clip_ != scene.clip || (scene.clip && curves_frames_ != scene.clip->frame_count)) {
+    clip_cache_.clear();  // another clip (or one still growing): extract again
     curves_clip_ = scene.clip;
-    curves_frames_ = scene.clip->frame_count;
-    curves_joint_ = joint;
+    curves_frames_ = scene.clip ? scene.clip->frame_count : 0;
   }
-  int count = 0;
-  draw_header(ctx, j, joint, playback, count);
-  if (count == 0) {
-    ImGui::TextDisabled("this joint has no rotation channels");
-    ImGui::End();
-    return;
+  // Each plot gets an equal share of the strip, several at least a readable height each;
+  // beyond that the strip scrolls.
+  const float line = ImGui::GetFrameHeightWithSpacing();
+  const float avail = ImGui::GetContentRegionAvail().y;
+  const float share =
+      n == 1
+          ? avail
+          : std::max(avail / static_cast<float>(n) - ImGui::GetStyle().ItemSpacing.y, line + 56.0f);
+  int toggled = -1;
+  bool toggled_to = false;
+  if (ImGui::BeginChild("##tracks", ImVec2(0, 0), false)) {
+    for (int i = 0; i < n; ++i) {
+      ImGui::PushID(i);
+      const bool pin = draw_track(ctx, tracks[i], share);
+      if (pin != tracks[i].pinned) toggled = i, toggled_to = pin;
+      ImGui::PopID();
+    }
   }
-  const ClipCurves* cc = playback && clip_curves_ ? &*clip_curves_ : nullptr;
-  const bool live_ok =
-      !playback && scene.history_avatar == scene.curve_avatar && scene.history_joint == joint;
-  const std::size_t n = cc ? cc->angles.size() : live_ok ? scene.angle_history.size() : 0;
-  if (n == 0)
-    ImGui::TextDisabled(playback ? "no frames" : "no samples yet (waiting for frames)");
-  else
-    draw_plot(ctx, cc, live_ok, count);
+  ImGui::EndChild();
+  // After the loop: the tracks point into the pinned list.
+  if (toggled >= 0) {
+    const Track t = tracks[toggled];
+    if (toggled_to)
+      scene.pin_curve(t.avatar, t.joint);
+    else
+      scene.unpin_curve(t.avatar, t.joint);
+  }
   ImGui::End();
 }
 
-// The bone's name, whether it is pinned, the channel legend, its trail, the live window.
-void CurvesPanel::draw_header(PanelContext& ctx, const Joint& j, int joint, bool playback,
-                              int& count) {
+const ClipCurves* CurvesPanel::clip_curves(const Scene& scene, int joint) {
+  if (!scene.clip) return nullptr;
+  for (const auto& [j, curves] : clip_cache_)
+    if (j == joint) return &curves;
+  std::optional<ClipCurves> curves =
+      extract_rotation_curves(*scene.clip, static_cast<std::size_t>(joint), true);
+  if (!curves) return nullptr;
+  clip_cache_.emplace_back(joint, std::move(*curves));
+  return &clip_cache_.back().second;
+}
+
+// The curve bone's trail and the live window, on its header line (wrapping when narrow).
+void CurvesPanel::draw_controls(PanelContext& ctx, bool live) {
   Scene& scene = ctx.scene;
+  flow(ImGui::CalcTextSize("trail at").x + 20.0f + 170.0f);
+  ImGui::SetCursorPosX(ImGui::GetCursorPosX() + 12.0f);
+  draw_trail_choice(ctx, scene.curve_joint);
+  flow(110.0f);
+  float trail_seconds = static_cast<float>(scene.trail.trail.length());
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::SliderFloat("##trail_s", &trail_seconds, 0.1f, 10.0f, "%.1f s",
+                         ImGuiSliderFlags_Logarithmic))
+    ctx.requests.trail_seconds = trail_seconds;
+  if (live) {
+    flow(110.0f + ImGui::CalcTextSize("window").x + 20.0f);
+    float window = static_cast<float>(ctx.settings.curves_seconds);
+    ImGui::SetNextItemWidth(110);
+    if (ImGui::SliderFloat("window", &window, 1.0f, 10.0f, "%.0f s"))
+      ctx.settings.curves_seconds = window;
+  }
+}
+
+// One bone: its pin, name and channel legend on a line, its plot under them.
+bool CurvesPanel::draw_track(PanelContext& ctx, const Track& t, float height) {
+  Scene& scene = ctx.scene;
+  const Avatar& av = scene.avatars[static_cast<std::size_t>(t.avatar)];
+  const Joint& j = av.skeleton.joints[static_cast<std::size_t>(t.joint)];
   std::array<Channel, 3> channels{Channel::Xrotation, Channel::Yrotation, Channel::Zrotation};
-  count = 0;
+  int count = 0;
   for (Channel c : j.channels)
     if (is_rotation(c) && count < 3) channels[static_cast<std::size_t>(count++)] = c;
-  ImGui::Checkbox("pin", &scene.curve_pinned);
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("Keep the curves on this bone whatever is selected");
+  bool pinned = t.pinned;
+  const bool full = !pinned && scene.pinned_curves.size() >= Scene::kMaxPinnedCurves;
+  ImGui::BeginDisabled(full);
+  ImGui::Checkbox("pin", &pinned);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(full ? "Unpin a bone first (%zu at most)"
+                           : "Keep this bone's curves whatever is selected (%zu at most)",
+                      Scene::kMaxPinnedCurves);
   ImGui::SameLine();
-  const bool selected =
-      scene.selected_avatar == scene.curve_avatar && scene.selected_joint == joint;
-  ImGui::Text("%s%s", j.name.c_str(), selected ? "" : "  (not selected)");
+  const bool selected = scene.selected_avatar == t.avatar && scene.selected_joint == t.joint;
+  if (scene.avatars.size() > 1)
+    ImGui::Text("%d: %s%s", t.avatar, j.name.c_str(), selected ? "  (selected)" : "");
+  else
+    ImGui::Text("%s%s", j.name.c_str(), selected ? "  (selected)" : "");
   for (int k = 0; k < count; ++k) {
     ImGui::SameLine(0, 14);
     ImGui::PushStyleColor(ImGuiCol_Text, kChannelColour[k]);
     ImGui::TextUnformatted(channel_name(channels[static_cast<std::size_t>(k)]));
     ImGui::PopStyleColor();
   }
-  ImGui::SameLine(0, 20);  // one line of controls: the docked strip leaves the plot the rest
-  draw_trail_choice(ctx, joint);
-  ImGui::SameLine();
-  float trail_seconds = static_cast<float>(scene.trail.trail.length());
-  ImGui::SetNextItemWidth(110);
-  if (ImGui::SliderFloat("##trail_s", &trail_seconds, 0.1f, 10.0f, "%.1f s",
-                         ImGuiSliderFlags_Logarithmic))
-    ctx.requests.trail_seconds = trail_seconds;
-  if (!playback) {
-    ImGui::SameLine(0, 16);
-    float window = static_cast<float>(ctx.settings.curves_seconds);
-    ImGui::SetNextItemWidth(110);
-    if (ImGui::SliderFloat("window", &window, 1.0f, 10.0f, "%.0f s"))
-      ctx.settings.curves_seconds = window;
-  }
+  if (t.avatar == scene.curve_avatar && t.joint == scene.curve_joint)
+    draw_controls(ctx, scene.clip == nullptr);
+  // Playback curves belong to avatar 0, the clip's.
+  const bool playback = scene.clip != nullptr && t.avatar == 0;
+  const ClipCurves* cc = playback ? clip_curves(scene, t.joint) : nullptr;
+  const AngleHistory* hist = playback ? nullptr : t.history;
+  const std::size_t n = cc ? cc->angles.size() : hist ? hist->size() : 0;
+  if (count == 0)
+    ImGui::TextDisabled("this joint has no rotation channels");
+  else if (n == 0)
+    ImGui::TextDisabled(playback ? "no frames" : "no samples yet (waiting for frames)");
+  else
+    draw_plot(ctx, cc, hist, count, height - ImGui::GetFrameHeightWithSpacing());
+  return pinned;
 }
 
 // Where the trail is drawn, named: at this bone's joint (where it turns), or at the end of
@@ -239,10 +298,11 @@ void CurvesPanel::draw_trail_choice(PanelContext& ctx, int joint) {
   ImGui::EndCombo();
 }
 
-void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_ok, int count) {
+void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, const AngleHistory* live,
+                            int count, float height) {
   const Scene& scene = ctx.scene;
-  const AngleHistory& hist = scene.angle_history;
-  Samples s{cc, hist, cc ? cc->angles.size() : live_ok ? hist.size() : 0, 0.0, 0.0};
+  const AngleHistory& hist = live ? *live : scene.angle_history;
+  Samples s{cc, hist, cc ? cc->angles.size() : live ? hist.size() : 0, 0.0, 0.0};
   if (cc) {
     s.t0 = 0.0;
     s.t1 = std::max(1e-9, static_cast<double>(s.n - 1) * cc->frame_time);
@@ -266,7 +326,7 @@ void CurvesPanel::draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_o
   hi += pad;
 
   // The plot rectangle.
-  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const ImVec2 avail(ImGui::GetContentRegionAvail().x, std::max(height, 30.0f));
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float axis_w = 46.0f, time_h = ImGui::GetFontSize() + 4.0f;
   const PlotFrame f{ImVec2(origin.x + axis_w, origin.y),

@@ -1,6 +1,6 @@
 // The File side of the UI: the main menu bar (Open..., Recent, Export), the Open dialog with
-// a small folder browser (mouse or keyboard), the export dialog, the loading progress
-// window, the error popup and the question a file cut short asks.
+// a small folder browser (mouse or keyboard), the loading progress window, the error popup
+// and the question a file cut short asks (the export dialog: viewer/panel_export.cpp).
 // The viewer only asks (UiRequests::open_path, export_csv, cancel_load); the app does the work.
 #include <imgui.h>
 #include <imgui_internal.h>  // ClearActiveID: Up/Down take the keys from the path field
@@ -72,6 +72,14 @@ void FileMenu::draw_menu_bar(PanelContext& ctx) {
       if (ImGui::MenuItem("Joint positions (CSV)...")) {
         export_.request(1, true);
       }
+      ImGui::Separator();
+      const bool can = scene.clip != nullptr && !scene.export_job.running;
+      if (ImGui::MenuItem("Clip (MP4, GIF, WebM)...", nullptr, false, can))
+        export_.request(ExportDialog::kClip, false);
+      if (ImGui::MenuItem("Contact sheet (PNG)...", nullptr, false, can))
+        export_.request(ExportDialog::kSheet, false);
+      if (!scene.clip && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("Open a file first: a clip is made of a take's frames");
       ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -114,7 +122,8 @@ void OpenDialog::draw(PanelContext& ctx) {
   ImGui::SetNextWindowSize(
       ImVec2(std::min(620.0f, display.x - 40), std::min(440.0f, display.y - 40)),
       ImGuiCond_Appearing);
-  if (ImGui::BeginPopupModal("Open a BVH file", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
+  shown_ = ImGui::BeginPopupModal("Open a BVH file", nullptr, ImGuiWindowFlags_NoSavedSettings);
+  if (shown_) {
     const bool path_was_empty = path_buffer_[0] == '\0';
     if (focus_path_) {
       ImGui::SetKeyboardFocusHere();
@@ -264,69 +273,13 @@ void OpenDialog::draw_browser(PanelContext& ctx) {
   ImGui::EndChild();
 }
 
-void ExportDialog::request(int kind, bool positions) {
-  kind_ = kind;
-  if (kind == 1) positions_ = positions;
-  requested_ = true;
-}
-
-void ExportDialog::draw(PanelContext& ctx) {
-  const Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
-  if (requested_) {
-    requested_ = false;
-    ImGui::OpenPopup("Export");
-  }
-  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  if (ImGui::BeginPopupModal(
-          "Export", nullptr,
-          ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::RadioButton("screenshot (PNG)", &kind_, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("table (CSV)", &kind_, 1);
-    if (kind_ == 0) {
-      ImGui::SetNextItemWidth(420);
-      ImGui::InputText("path", screenshot_buffer_, sizeof screenshot_buffer_);
-    } else {
-      ImGui::SetNextItemWidth(420);
-      ImGui::InputText("path", csv_buffer_, sizeof csv_buffer_);
-      int what = positions_ ? 1 : 0;
-      ImGui::RadioButton("angle table", &what, 0);
-      ImGui::SameLine();
-      ImGui::RadioButton("joint positions", &what, 1);
-      positions_ = what == 1;
-      int range = whole_clip_ ? 1 : 0;
-      ImGui::RadioButton("current frame", &range, 0);
-      ImGui::SameLine();
-      if (scene.clip) {
-        ImGui::RadioButton("whole clip", &range, 1);
-      } else {
-        ImGui::TextDisabled("(whole clip: open a file)");
-        range = 0;
-      }
-      whole_clip_ = range == 1;
-    }
-    if (ImGui::Button("Export")) {
-      if (kind_ == 0) {
-        ctx.screenshot_request = screenshot_buffer_;  // next frame, without this dialog
-      } else {
-        ctx.requests.export_csv = UiRequests::CsvExport{csv_buffer_, whole_clip_, positions_};
-      }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-    ImGui::EndPopup();
-  }
-}
-
 void FileMenu::draw_popups(PanelContext& ctx) {
   open_.draw(ctx);
   export_.draw(ctx);
   draw_error(ctx);
   draw_cut_short(ctx);
   draw_loading(ctx);
+  draw_export_progress(ctx);
 }
 
 // A file cut short, from whichever entry point: say what is wrong, let the user choose.

@@ -14,6 +14,10 @@
 namespace mocap::viewer {
 namespace {
 
+// Where the values start, right of their names ("labels", "camera"); wrapped rows of
+// choices go on at the same place.
+constexpr float kValueX = 92.0f;
+
 const char* overlay_name(OverlayMode m) {
   switch (m) {
     case OverlayMode::None:
@@ -44,42 +48,42 @@ void SettingsPanel::draw(PanelContext& ctx) {
     draw_stream_settings(ctx);
   int units = static_cast<int>(ctx.settings.units);
   ImGui::TextUnformatted("units");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   ImGui::RadioButton("cm", &units, 0);
-  ImGui::SameLine();
+  flow(choice_width("m"), kValueX);
   ImGui::RadioButton("m", &units, 1);
   ctx.settings.units = static_cast<Units>(units);
   ImGui::TextUnformatted("decimals");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   ImGui::SetNextItemWidth(90);
   if (ImGui::InputInt("##decimals", &ctx.settings.decimals, 1, 1))
     ctx.settings.decimals = std::clamp(ctx.settings.decimals, 0, kMaxDecimals);
-  ImGui::SameLine();
+  flow(ImGui::CalcTextSize("(table)").x, kValueX);
   ImGui::TextDisabled("(table)");
   int overlay = static_cast<int>(ctx.settings.overlay);
   ImGui::TextUnformatted("labels");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   ImGui::RadioButton("sensor", &overlay, static_cast<int>(OverlayMode::Sensor));
-  ImGui::SameLine();
+  flow(choice_width("ID"), kValueX);
   ImGui::RadioButton("ID", &overlay, static_cast<int>(OverlayMode::Id));
-  ImGui::SameLine();
+  flow(choice_width("name"), kValueX);
   ImGui::RadioButton("name", &overlay, static_cast<int>(OverlayMode::Name));
-  ImGui::SameLine();
+  flow(choice_width("none"), kValueX);
   ImGui::RadioButton("none", &overlay, static_cast<int>(OverlayMode::None));
   ctx.settings.overlay = static_cast<OverlayMode>(overlay);
-  ImGui::SetCursorPosX(110);
+  ImGui::SetCursorPosX(kValueX);
   ImGui::Checkbox("body", &ctx.settings.overlay_body);
-  ImGui::SameLine();
+  flow(choice_width("hands"), kValueX);
   ImGui::Checkbox("hands", &ctx.settings.overlay_hands);
   draw_camera_settings(ctx);
   if (scene.avatars.size() > 1) draw_avatar_settings(ctx);
   ImGui::Separator();
   ImGui::Checkbox("connection", &ctx.settings.panels.connection);
-  ImGui::SameLine();
+  flow(choice_width("bones"));
   ImGui::Checkbox("bones", &ctx.settings.panels.bones);
-  ImGui::SameLine();
+  flow(choice_width("status"));
   ImGui::Checkbox("status", &ctx.settings.panels.status);
-  ImGui::SameLine();
+  flow(choice_width("help"));
   ImGui::Checkbox("help", &ctx.settings.panels.help);
   ImGui::End();
 }
@@ -90,6 +94,7 @@ void SettingsPanel::draw_stream_settings(PanelContext& ctx) {
   std::snprintf(order_name, sizeof order_name, "%.*s",
                 static_cast<int>(to_string(ctx.settings.order).size()),
                 to_string(ctx.settings.order).data());
+  ImGui::SetNextItemWidth(width_before_label("rotation order"));
   if (ImGui::BeginCombo("rotation order", order_name)) {
     for (EulerOrder o : kAllEulerOrders) {
       char name[8];
@@ -103,6 +108,7 @@ void SettingsPanel::draw_stream_settings(PanelContext& ctx) {
     ImGui::EndCombo();
   }
   int variant = static_cast<int>(ctx.settings.variant);
+  ImGui::SetNextItemWidth(width_before_label("rotation order"));  // as wide as the one above
   if (ImGui::Combo("skeleton", &variant, "Axis Neuron\0Axis Studio\0")) {
     ctx.settings.variant = static_cast<NeuronVariant>(variant);
     ctx.requests.variant = ctx.settings.variant;
@@ -113,11 +119,11 @@ void SettingsPanel::draw_stream_settings(PanelContext& ctx) {
 void SettingsPanel::draw_file_units(PanelContext& ctx) {
   int file_units = static_cast<int>(ctx.settings.file_units);
   ImGui::TextUnformatted("file in");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   ImGui::RadioButton("cm##file", &file_units, static_cast<int>(FileUnits::Centimetres));
-  ImGui::SameLine();
+  flow(choice_width("m"), kValueX);
   ImGui::RadioButton("m##file", &file_units, static_cast<int>(FileUnits::Metres));
-  ImGui::SameLine();
+  flow(choice_width("inches"), kValueX);
   ImGui::RadioButton("inches##file", &file_units, static_cast<int>(FileUnits::Inches));
   ctx.settings.file_units = static_cast<FileUnits>(file_units);
 }
@@ -127,21 +133,21 @@ void SettingsPanel::draw_camera_settings(PanelContext& ctx) {
   const Scene& scene = ctx.scene;
   ImGui::Separator();
   ImGui::TextUnformatted("camera");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   const CameraPreset presets[] = {CameraPreset::Front, CameraPreset::Side, CameraPreset::Top,
                                   CameraPreset::LeftHand, CameraPreset::RightHand};
   const char* labels[] = {"front", "side", "top", "L hand", "R hand"};
   for (int i = 0; i < 5; ++i) {
-    if (i) ImGui::SameLine();
+    if (i) flow(small_button_width(labels[i]), kValueX);
     if (ImGui::SmallButton(labels[i])) ctx.camera.apply_preset(presets[i], scene);
   }
-  ImGui::SetCursorPosX(110);
+  ImGui::SetCursorPosX(kValueX);
   // The presets follow the actor's facing unless fixed in the world.
   if (ImGui::Checkbox("fixed in the world", &ctx.settings.camera_world))
     ctx.camera.apply_preset(ctx.settings.camera, scene);
-  ImGui::SetCursorPosX(110);
+  ImGui::SetCursorPosX(kValueX);
   ImGui::Checkbox("follow hips (free)", &ctx.settings.follow_hips);
-  ImGui::SameLine();
+  flow(small_button_width("frame (F)"), kValueX);
   if (ImGui::SmallButton("frame (F)")) ctx.camera.frame_all(scene);
 }
 
@@ -153,6 +159,7 @@ void SettingsPanel::draw_avatar_settings(PanelContext& ctx) {
   char preview[64];
   std::snprintf(preview, sizeof preview, "%d: %s", current,
                 scene.avatars[static_cast<std::size_t>(current)].name.c_str());
+  ImGui::SetNextItemWidth(width_before_label("avatar"));
   if (ImGui::BeginCombo("avatar", preview)) {
     for (int a = 0; a < count; ++a) {
       char item[64];
@@ -164,9 +171,9 @@ void SettingsPanel::draw_avatar_settings(PanelContext& ctx) {
   }
   int arrangement = ctx.settings.avatars_side_by_side ? 0 : 1;
   ImGui::TextUnformatted("avatars");
-  ImGui::SameLine(110);
+  ImGui::SameLine(kValueX);
   ImGui::RadioButton("side by side", &arrangement, 0);
-  ImGui::SameLine();
+  flow(choice_width("in place"), kValueX);
   ImGui::RadioButton("in place", &arrangement, 1);
   ctx.settings.avatars_side_by_side = arrangement == 0;
 }
@@ -246,14 +253,16 @@ void HelpPanel::draw(PanelContext& ctx) {
     for (const auto& [keys, action] : kShortcuts) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(keys);
+      ImGui::TextWrapped("%s", keys);  // wrapped in their column: a narrow panel cuts nothing
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(action);
+      ImGui::TextWrapped("%s", action);
     }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("Mouse and keys reach the camera only when no panel has focus.");
-  ImGui::TextDisabled("Frames: %s.", kFrameConvention);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Mouse and keys reach the camera only when no panel has focus.");
+  ImGui::TextWrapped("Frames: %s.", kFrameConvention);
+  ImGui::PopStyleColor();
   ImGui::End();
 }
 

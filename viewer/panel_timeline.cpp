@@ -75,27 +75,34 @@ void TimelinePanel::draw_transport(PanelContext& ctx) {
   }
 }
 
-// Row 2: speed, loop, interpolation, root in place, in/out.
+// Row 2: speed, loop, interpolation, root in place, in/out; in a narrow strip it wraps onto a
+// third row (the layout gives the timeline that row: ScreenLayout::update).
 void TimelinePanel::draw_options(PanelContext& ctx) {
   const PlaybackView& p = ctx.scene.playback;
   float speed = static_cast<float>(p.speed);
   ImGui::SetNextItemWidth(130);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic))
     ctx.requests.speed = speed;
-  ImGui::SameLine();
+  flow(small_button_width("1x"));
   if (ImGui::SmallButton("1x")) ctx.requests.speed = 1.0;
-  ImGui::SameLine();
+  flow(choice_width("loop"));
   bool loop = p.loop;
   if (ImGui::Checkbox("loop", &loop)) ctx.requests.loop = loop;
-  ImGui::SameLine();
+  flow(90.0f);
   int interp = p.interpolation == InterpolationMode::Linear ? 1 : 0;
   ImGui::SetNextItemWidth(90);
   if (ImGui::Combo("##interp", &interp, "nearest\0linear\0"))
     ctx.requests.interpolation = interp ? InterpolationMode::Linear : InterpolationMode::Nearest;
-  ImGui::SameLine();
+  flow(choice_width("root in place"));
   bool in_place = p.root_in_place;
   if (ImGui::Checkbox("root in place", &in_place)) ctx.requests.root_in_place = in_place;
-  ImGui::SameLine(0, 16);
+  // In/out (kept together: both fields and their buttons on one row)
+  const float in_out_width = 2.0f * (70.0f + ImGui::CalcTextSize("out").x + 12.0f) +
+                             small_button_width("I") + small_button_width("O") +
+                             small_button_width("clear") + 6.0f * ImGui::GetStyle().ItemSpacing.x;
+  flow(in_out_width + 16.0f);
+  if (ImGui::GetCursorPosX() > ImGui::GetStyle().WindowPadding.x + 1.0f)
+    ImGui::SetCursorPosX(ImGui::GetCursorPosX() + 16.0f);
   // In/out: editable numbers (Enter or leaving the field applies), and set from the frame.
   if (!ImGui::IsAnyItemActive()) {
     in_edit_ = static_cast<int>(p.in_frame);

@@ -116,20 +116,29 @@ class TimelinePanel {
   int in_edit_ = 0, out_edit_ = 0;
 };
 
-// The curves of the selected bone's rotation angles (the clip, or live history).
+// The curves of the selected bone's rotation angles and of every pinned bone, one plot each
+// (the clip, or live history), stacked; the strip scrolls when they do not fit.
 class CurvesPanel {
  public:
   void draw(PanelContext& ctx);
 
  private:
-  void draw_header(PanelContext& ctx, const Joint& j, int joint, bool playback, int& count);
+  struct Track {
+    int avatar = 0, joint = -1;
+    const AngleHistory* history = nullptr;  // live samples
+    bool pinned = false;
+  };
+  void draw_controls(PanelContext& ctx, bool live);
+  // Returns the pin checkbox's new state.
+  bool draw_track(PanelContext& ctx, const Track& t, float height);
   void draw_trail_choice(PanelContext& ctx, int joint);
-  void draw_plot(PanelContext& ctx, const ClipCurves* cc, bool live_ok, int count);
-  // The selected bone over the clip, extracted when the selection changes.
-  std::optional<ClipCurves> clip_curves_;
+  void draw_plot(PanelContext& ctx, const ClipCurves* cc, const AngleHistory* hist, int count,
+                 float height);
+  // A bone over the clip, extracted the first time it is shown (kept until the clip changes).
+  const ClipCurves* clip_curves(const Scene& scene, int joint);
+  std::vector<std::pair<int, ClipCurves>> clip_cache_;
   const Clip* curves_clip_ = nullptr;
   std::size_t curves_frames_ = 0;
-  int curves_joint_ = -1;
 };
 
 // File > Open: a path field (focused when the dialog opens) and a small folder browser,
@@ -142,6 +151,13 @@ class OpenDialog {
   void draw(PanelContext& ctx);
   const std::string& folder() const { return dir_; }  // the folder shown
   void set_folder(std::string dir) { dir_ = std::move(dir); }
+  bool shown() const { return shown_; }         // on screen this frame
+  bool typing() const { return path_active_; }  // the path field has the keyboard
+  std::string highlighted() const {             // the entry the keyboard is on, or ""
+    return highlight_ >= 0 && highlight_ < static_cast<int>(entries_.size())
+               ? entries_[static_cast<std::size_t>(highlight_)].first
+               : std::string();
+  }
 
  private:
   void refresh();
@@ -162,20 +178,30 @@ class OpenDialog {
   bool path_active_ = false;  // the path field has the keyboard
   bool scroll_to_highlight_ = false;
   bool close_ = false;
+  bool shown_ = false;
 };
 
-// File > Export: a screenshot or a CSV table.
+// File > Export: a screenshot, a CSV table, a clip (MP4, GIF, WebM) or a contact sheet of
+// the open take with the view as it is.
 class ExportDialog {
  public:
+  enum Kind : int { kScreenshot = 0, kCsv = 1, kClip = 2, kSheet = 3 };
   void request(int kind, bool positions);
   void draw(PanelContext& ctx);
 
  private:
+  void draw_clip_options(PanelContext& ctx);
   bool requested_ = false;
-  int kind_ = 0;  // 0: screenshot, 1: CSV
+  int kind_ = kScreenshot;
   char screenshot_buffer_[1024] = "mocap-viewer.png";
   char csv_buffer_[1024] = "angles.csv";
+  char clip_buffer_[1024] = "take.mp4";
+  char sheet_buffer_[1024] = "sheet.png";
   bool whole_clip_ = true, positions_ = false;
+  bool clip_panels_ = false;
+  int clip_fps_ = 0;  // 0: the take's rate
+  int sheet_count_ = 12;
+  int clip_size_[2] = {0, 0};  // 0: the window's size
 };
 
 // The main menu bar (File, View), its dialogs, the error popup and the loading window.
@@ -185,16 +211,19 @@ class FileMenu {
   void draw_popups(PanelContext& ctx);
   void request_open() { open_.request(); }
   OpenDialog& open_dialog() { return open_; }
+  const OpenDialog& open_dialog() const { return open_; }
 
  private:
   void draw_error(PanelContext& ctx);
   void draw_cut_short(PanelContext& ctx);
   static void draw_loading(PanelContext& ctx);
+  void draw_export_progress(PanelContext& ctx);
 
   OpenDialog open_;
   ExportDialog export_;
   int shown_error_serial_ = 0;
   int shown_cut_short_serial_ = 0;
+  int shown_export_error_serial_ = 0;
 };
 
 }  // namespace mocap::viewer

@@ -125,6 +125,7 @@ class WindowBackend final : public RenderBackend {
   void request_close() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
   void present() override { glfwSwapBuffers(window_); }
   bool interactive() const override { return true; }
+  bool focused() const override { return glfwGetWindowAttrib(window_, GLFW_FOCUSED) != 0; }
   std::string description() const override { return gl_description("GLFW window"); }
   bool take_dropped_path(std::string& path) override {
     if (dropped_.empty()) return false;

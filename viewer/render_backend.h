@@ -24,6 +24,8 @@ class RenderBackend {
   virtual void present() = 0;
   virtual bool interactive() const = 0;
   virtual std::string description() const = 0;  // "OSMesa 3.3 core: llvmpipe ..." for logs
+  // The window has the keyboard (an offscreen buffer always has).
+  virtual bool focused() const { return true; }
   // A path dropped onto the window since the last call (oldest first); false when none.
   virtual bool take_dropped_path(std::string& path) {
     (void)path;

@@ -202,15 +202,47 @@ int Avatar::joint_of_row(std::size_t row) const {
 }
 
 void Scene::update_curve_bone() {
-  if (!curve_pinned && selected_joint >= 0) {
+  if (selected_joint >= 0) {
     curve_avatar = selected_avatar;
     curve_joint = selected_joint;
   }
-  if (curve_avatar < 0 || static_cast<std::size_t>(curve_avatar) >= avatars.size() ||
-      curve_joint >=
-          static_cast<int>(avatars[static_cast<std::size_t>(curve_avatar)].skeleton.joints.size()))
-    curve_joint = -1;  // its avatar or skeleton went away
+  auto valid = [&](int avatar, int joint) {
+    return avatar >= 0 && static_cast<std::size_t>(avatar) < avatars.size() &&
+           joint <
+               static_cast<int>(avatars[static_cast<std::size_t>(avatar)].skeleton.joints.size());
+  };
+  if (!valid(curve_avatar, curve_joint)) curve_joint = -1;  // its avatar or skeleton went away
+  std::erase_if(pinned_curves, [&](const PinnedCurve& p) { return !valid(p.avatar, p.joint); });
 }
+
+bool Scene::curve_pinned(int avatar, int joint) const {
+  return std::any_of(pinned_curves.begin(), pinned_curves.end(),
+                     [&](const PinnedCurve& p) { return p.avatar == avatar && p.joint == joint; });
+}
+
+bool Scene::pin_curve(int avatar, int joint) {
+  if (joint < 0 || curve_pinned(avatar, joint) || pinned_curves.size() >= kMaxPinnedCurves)
+    return false;
+  pinned_curves.emplace_back();
+  PinnedCurve& p = pinned_curves.back();
+  p.avatar = avatar;
+  p.joint = joint;
+  if (history_avatar == avatar && history_joint == joint) p.history = angle_history;
+  return true;
+}
+
+void Scene::unpin_curve(int avatar, int joint) {
+  std::erase_if(pinned_curves,
+                [&](const PinnedCurve& p) { return p.avatar == avatar && p.joint == joint; });
+}
+
+namespace {
+void push_angles(AngleHistory& h, const Avatar& av, int joint, double time) {
+  if (av.values.size() == av.skeleton.values_per_frame)
+    h.push(time,
+           joint_rotation_angles(av.skeleton.joints[static_cast<std::size_t>(joint)], av.values));
+}
+}  // namespace
 
 void Scene::record_live_samples(double time) {
   update_curve_bone();
@@ -221,11 +253,10 @@ void Scene::record_live_samples(double time) {
       history_avatar = curve_avatar;
       history_joint = curve_joint;
     }
-    if (av.values.size() == av.skeleton.values_per_frame)
-      angle_history.push(
-          time, joint_rotation_angles(av.skeleton.joints[static_cast<std::size_t>(curve_joint)],
-                                      av.values));
+    push_angles(angle_history, av, curve_joint, time);
   }
+  for (PinnedCurve& p : pinned_curves)
+    push_angles(p.history, avatars[static_cast<std::size_t>(p.avatar)], p.joint, time);
   if (trail.joint >= 0 && trail.avatar >= 0 &&
       static_cast<std::size_t>(trail.avatar) < avatars.size()) {
     const Avatar& av = avatars[static_cast<std::size_t>(trail.avatar)];

@@ -59,7 +59,7 @@ struct Avatar {
   // Sizes worked out from the rest pose in set_skeleton(), so they do not flicker per frame.
   float scale = 170.0f;  // largest extent of the rest pose (data units)
   double rate_hz = 0.0;  // live: the frames per second this avatar receives (0: not live)
-  std::uint32_t skeleton_version = 0;     // bumped by set_skeleton (the camera frames anew)
+  std::uint32_t skeleton_version = 0;  // bumped by set_skeleton (the camera frames anew)
   // Centimetres per unit of the data: 1 for a Neuron skeleton and centimetre files, 2.54 for
   // a generic file in inches, 100 in metres. The pose is in centimetres (the grid's units);
   // `values` stay as in the file.
@@ -112,6 +112,16 @@ struct FileView {
   int cut_short_serial = 0;
 };
 
+// File > Export of a clip or a contact sheet, running beside the window (filled by the app).
+struct ExportView {
+  bool running = false;
+  float progress = 0.0f;  // 0..1 of the frames
+  std::string output;     // the file being written
+  std::string status;     // "120/500 frames  31.0 frames/s  12.4 s left"
+  std::string error;      // a failed export: shown once in a popup
+  int error_serial = 0;
+};
+
 // A fading trail behind one joint (stream/trail.h); joint -1: off.
 struct TrailView {
   int avatar = 0, joint = -1;
@@ -128,22 +138,35 @@ struct Scene {
 
   PlaybackView playback;
   FileView file;
+  ExportView export_job;
   // The clip behind avatar 0 during file playback (the curves panel plots the selected
   // bone over it); null when live or without a file.
   const Clip* clip = nullptr;
   // The bone the curves show: the selected one, kept when the selection is cleared (a click
-  // in empty space), and held on its bone whatever is selected while pinned.
+  // in empty space).
   int curve_avatar = 0, curve_joint = -1;
-  bool curve_pinned = false;
   // Live curves: the curve bone's angles over the last seconds. Whoever sets an avatar's
   // values calls record_live_samples(time) after it (it follows the curve bone by itself).
   AngleHistory angle_history{4096, 10.0};
   int history_avatar = -1, history_joint = -1;  // whose angles angle_history holds
+  // Bones pinned in the curves panel: shown whatever is selected, each with its own live
+  // history (kept through selection changes), in the order they were pinned.
+  struct PinnedCurve {
+    int avatar = 0, joint = -1;
+    AngleHistory history{4096, 10.0};
+  };
+  static constexpr std::size_t kMaxPinnedCurves = 6;
+  std::vector<PinnedCurve> pinned_curves;
   TrailView trail;
 
-  // The curve bone follows a new selection unless pinned (see curve_joint).
+  // The curve bone follows a new selection (see curve_joint).
   void update_curve_bone();
-  // Pushes the curve bone's angles into angle_history and the trail joint's position into
+  // Pins a bone (its live curve so far goes with it); false when already pinned or full.
+  bool pin_curve(int avatar, int joint);
+  void unpin_curve(int avatar, int joint);
+  bool curve_pinned(int avatar, int joint) const;
+  // Pushes the curve bone's and the pinned bones' angles into their histories and the
+  // trail joint's position into
   // the trail, at `time` seconds (receive time or clip time). Allocation-free.
   void record_live_samples(double time);
 };

@@ -1,4 +1,5 @@
-// SceneRenderer: meshes, shader programs, instance lists and the draw sequence.
+// SceneRenderer: its GL objects, instance lists and the draw sequence (the shader programs
+// are built by viewer/gl_program, the meshes' vertices come from viewer/solid_meshes).
 #include "viewer/scene_renderer.h"
 
 #include <glad/gl.h>
@@ -13,137 +14,11 @@
 #include <map>
 #include <numbers>
 
-#include "shaders/embedded_shaders.h"
+#include "viewer/gl_program.h"
+#include "viewer/solid_meshes.h"
 
 namespace mocap::viewer {
 namespace {
-
-unsigned compile(GLenum type, std::string_view name, std::string& error) {
-  const std::string_view text = shaders::source(name);
-  if (text.empty()) {
-    error = "shader " + std::string(name) + " is not embedded";
-    return 0;
-  }
-  const unsigned shader = glCreateShader(type);
-  const char* src = text.data();
-  const GLint len = static_cast<GLint>(text.size());
-  glShaderSource(shader, 1, &src, &len);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-    error = std::string(name) + ": " + log;
-    glDeleteShader(shader);
-    return 0;
-  }
-  return shader;
-}
-
-unsigned link(std::string_view vert, std::string_view frag, std::string& error) {
-  const unsigned vs = compile(GL_VERTEX_SHADER, vert, error);
-  if (!vs) return 0;
-  const unsigned fs = compile(GL_FRAGMENT_SHADER, frag, error);
-  if (!fs) {
-    glDeleteShader(vs);
-    return 0;
-  }
-  const unsigned program = glCreateProgram();
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048];
-    glGetProgramInfoLog(program, sizeof log, nullptr, log);
-    error = std::string(vert) + "+" + std::string(frag) + ": " + log;
-    glDeleteProgram(program);
-    return 0;
-  }
-  return program;
-}
-
-void push_vertex(std::vector<float>& out, glm::vec3 p, glm::vec3 n) {
-  out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
-}
-
-// A tapered bone along y in 0..1: narrow at the joint, widest near the parent end, then
-// tapering to the child, so the direction of a bone reads at a glance (like Blender's
-// octahedral bones, but rounder).
-std::vector<float> bone_mesh_data() {
-  constexpr int kSegments = 8;
-  const float profile_y[] = {0.0f, 0.14f, 1.0f};
-  const float profile_r[] = {0.45f, 1.0f, 0.32f};
-  std::vector<float> out;
-  const float two_pi = 2.0f * std::numbers::pi_v<float>;
-  auto ring = [&](float a) { return glm::vec3(std::cos(a), 0.0f, std::sin(a)); };
-  for (int band = 0; band < 2; ++band) {
-    const float y0 = profile_y[band], y1 = profile_y[band + 1];
-    const float r0 = profile_r[band], r1 = profile_r[band + 1];
-    // Outward normal of the band's slanted side in (radial, y).
-    const glm::vec2 n2 = glm::normalize(glm::vec2(y1 - y0, -(r1 - r0)));
-    for (int s = 0; s < kSegments; ++s) {
-      const float a0 = two_pi * s / kSegments, a1 = two_pi * (s + 1) / kSegments;
-      const glm::vec3 d0 = ring(a0), d1 = ring(a1);
-      const glm::vec3 n0 = d0 * n2.x + glm::vec3(0, n2.y, 0);
-      const glm::vec3 n1 = d1 * n2.x + glm::vec3(0, n2.y, 0);
-      const glm::vec3 p00 = d0 * r0 + glm::vec3(0, y0, 0), p01 = d1 * r0 + glm::vec3(0, y0, 0);
-      const glm::vec3 p10 = d0 * r1 + glm::vec3(0, y1, 0), p11 = d1 * r1 + glm::vec3(0, y1, 0);
-      push_vertex(out, p00, n0);
-      push_vertex(out, p10, n0);
-      push_vertex(out, p11, n1);
-      push_vertex(out, p00, n0);
-      push_vertex(out, p11, n1);
-      push_vertex(out, p01, n1);
-    }
-  }
-  // Caps.
-  for (int cap = 0; cap < 2; ++cap) {
-    const float y = cap == 0 ? profile_y[0] : profile_y[2];
-    const float r = cap == 0 ? profile_r[0] : profile_r[2];
-    const glm::vec3 n(0, cap == 0 ? -1.0f : 1.0f, 0);
-    for (int s = 0; s < kSegments; ++s) {
-      const float a0 = two_pi * s / kSegments, a1 = two_pi * (s + 1) / kSegments;
-      push_vertex(out, glm::vec3(0, y, 0), n);
-      push_vertex(out, ring(a0) * r + glm::vec3(0, y, 0), n);
-      push_vertex(out, ring(a1) * r + glm::vec3(0, y, 0), n);
-    }
-  }
-  return out;
-}
-
-// A UV sphere laid out for the two-point instance form: y in 0..1 (start = centre - r,
-// end = centre + r), so the shader's normal scaling gives the true sphere normal.
-std::vector<float> sphere_mesh_data() {
-  constexpr int kRings = 7, kSegments = 12;
-  const float pi = std::numbers::pi_v<float>;
-  auto point = [&](int ring, int seg) {
-    const float theta = pi * ring / kRings, phi = 2.0f * pi * seg / kSegments;
-    return glm::vec3(std::sin(theta) * std::cos(phi), -std::cos(theta),
-                     std::sin(theta) * std::sin(phi));
-  };
-  std::vector<float> out;
-  auto emit = [&](glm::vec3 s) {
-    push_vertex(out, glm::vec3(s.x, 0.5f + 0.5f * s.y, s.z), glm::vec3(s.x, 2.0f * s.y, s.z));
-  };
-  for (int r = 0; r < kRings; ++r) {
-    for (int s = 0; s < kSegments; ++s) {
-      const glm::vec3 a = point(r, s), b = point(r + 1, s), c = point(r + 1, s + 1),
-                      d = point(r, s + 1);
-      emit(a);
-      emit(b);
-      emit(c);
-      emit(a);
-      emit(c);
-      emit(d);
-    }
-  }
-  return out;
-}
 
 glm::vec4 with_alpha(glm::vec3 c) {
   return {c, 1.0f};
@@ -183,9 +58,9 @@ SceneRenderer::~SceneRenderer() {
 }
 
 bool SceneRenderer::init(std::string& error, int samples) {
-  solid_program_ = link("solid.vert", "solid.frag", error);
+  solid_program_ = link_program("solid.vert", "solid.frag", error);
   if (!solid_program_) return false;
-  grid_program_ = link("grid.vert", "grid.frag", error);
+  grid_program_ = link_program("grid.vert", "grid.frag", error);
   if (!grid_program_) return false;
   u_solid_view_proj_ = glGetUniformLocation(solid_program_, "u_view_proj");
   u_solid_shadow_ = glGetUniformLocation(solid_program_, "u_shadow");

@@ -44,10 +44,14 @@ std::string_view to_string(ConnectionView::State s) {
 namespace {
 // The panel names of --panels and settings.ini, in PanelSet order: the one mapping.
 constexpr std::pair<std::string_view, bool PanelSet::*> kPanelNames[] = {
-    {"connection", &PanelSet::connection}, {"settings", &PanelSet::settings},
-    {"bones", &PanelSet::bones},           {"status", &PanelSet::status},
-    {"help", &PanelSet::help},             {"timeline", &PanelSet::timeline},
-    {"curves", &PanelSet::curves},         {"menu", &PanelSet::menu}};
+    {"connection", &PanelSet::connection},
+    {"settings", &PanelSet::settings},
+    {"bones", &PanelSet::bones},
+    {"status", &PanelSet::status},
+    {"help", &PanelSet::help},
+    {"timeline", &PanelSet::timeline},
+    {"curves", &PanelSet::curves},
+    {"menu", &PanelSet::menu}};
 }  // namespace
 
 bool parse_panels(std::string_view list, PanelSet& out, std::string& error) {
@@ -199,6 +203,23 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   ++frame_number_;
   if (backend_.should_close()) requests_.quit = true;
   return requests_;
+}
+
+std::string Viewer::ui_state() const {
+  const OpenDialog& open = file_menu_.open_dialog();
+  std::string s = "focused=" + std::to_string(backend_.focused() ? 1 : 0);
+  // Where ImGui last saw the mouse: the window gets the display's events once it is there.
+  const ImVec2 mouse = imgui_ ? ImGui::GetIO().MousePos : ImVec2(-1, -1);
+  if (ImGui::IsMousePosValid(&mouse))
+    s += " mouse=" + std::to_string(static_cast<int>(mouse.x)) + "," +
+         std::to_string(static_cast<int>(mouse.y));
+  s += " dialog=" + std::string(open.shown() ? "open" : "closed");
+  if (open.shown()) {
+    s += " typing=" + std::to_string(open.typing() ? 1 : 0);
+    s += " folder=" + open.folder() + " highlight=" + open.highlighted();
+  }
+  s += " panels=" + panels_to_list(settings_.panels);
+  return s;
 }
 
 void Viewer::capture_screenshot() {

@@ -80,6 +80,10 @@ class Viewer {
     file_menu_.request_open();
   }
   const std::string& last_message() const { return message_; }
+  // What an operator would see, in one line, for scripts that drive the window and wait on
+  // it instead of sleeping: "focused=1 mouse=X,Y dialog=open typing=1 folder=... highlight=...
+  // panels=..." (app/viewer_window.cpp writes it to $MOCAP_TEST_STATE when it changes).
+  std::string ui_state() const;
 
  private:
   // viewer/viewer_input.cpp: mouse to the camera and picking, keys to the view and requests.

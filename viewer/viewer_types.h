@@ -133,6 +133,18 @@ struct UiRequests {
     bool positions = false;   // else the angle table
   };
   std::optional<CsvExport> export_csv;
+  // File > Export of the open take as a clip (.mp4, .gif, .webm) or a contact sheet (.png),
+  // with the view as it is: run beside the window, with a progress bar and Cancel.
+  struct ClipExport {
+    std::string path;
+    bool contact_sheet = false;
+    double fps = 0.0;     // 0: the take's rate
+    int count = 12;       // contact sheet: tiles
+    bool panels = false;  // with the panels shown (else the 3D view alone)
+    int width = 1280, height = 720;
+  };
+  std::optional<ClipExport> export_clip;
+  bool cancel_export = false;
   std::optional<int> trail_joint;  // joint of the selected avatar, -1: off
   std::optional<double> trail_seconds;
   bool quit = false;

@@ -10,6 +10,7 @@
 
 #include "image_compare.h"
 #include "offscreen_viewer.h"
+#include "stream/bvh/bvh_reader.h"
 #include "stream/model/demo_clip.h"
 #include "viewer/camera_rig.h"
 
@@ -174,6 +175,58 @@ TEST_CASE("front is relative to the actor's facing: a take turned 90 degrees loo
   const FrontShot w = front_shot(side, 120, true);
   mocap::test::save_png(mocap::test::output_dir() / "front_world_turned.png", w.image);
   CHECK(worst_joint_difference(a, w) > 20.0f);
+}
+
+namespace {
+
+// How the actor is seen: the actor's right-to-left shoulder line and its forward (the
+// hips' +z, the Neuron rest pose's forward: skeleton.md, "x the actor's left, z forward")
+// in the camera's frame. Seen from the front, left is to the right on screen (x > 0) and
+// forward points at the camera (+z in view space); seen side-on both are near 0.
+struct Seen {
+  float across = 0.0f;   // view-space x of the unit right->left shoulder line
+  float towards = 0.0f;  // view-space z of the unit forward of the hips
+};
+Seen how_seen(const Clip& clip, std::size_t frame, bool world) {
+  ViewerSettings s;
+  s.camera_world = world;
+  OffscreenViewer v(s, 320, 400);
+  v.scene.avatars[0].set_skeleton(clip.skeleton);
+  v.scene.avatars[0].set_values(clip.frame(frame));
+  for (int i = 0; i < 3; ++i) v.frame();
+  const glm::mat3 view(v.view->camera().view());
+  const Avatar& av = v.scene.avatars[0];
+  const glm::vec3 line = v.position("LeftArm") - v.position("RightArm");
+  const glm::vec3 forward =
+      glm::mat3(av.pose.joint_global[static_cast<std::size_t>(v.joint("Hips"))]) *
+      glm::vec3(0, 0, 1);
+  return {(view * glm::normalize(line)).x, (view * glm::normalize(forward)).z};
+}
+
+}  // namespace
+
+TEST_CASE("front shows the actor's front when the hips face sideways (real take, turned demo)") {
+  // The real take: sitting down, recorded with the hips turned about 71 degrees from +z.
+  const std::filesystem::path file =
+      mocap::test::shared_data_dir() / "bvh" / "pn-354-sitting-down.bvh";
+  if (mocap::test::have_shared_data()) {
+    const Clip take = read_bvh_file(file, BvhReadOptions{});
+    const Seen front = how_seen(take, 0, false), world = how_seen(take, 0, true);
+    std::printf(
+        "%s frame 0, front: shoulder line %.2f across, hips forward %.2f towards the "
+        "camera; world-fixed front: %.2f, %.2f\n",
+        file.filename().string().c_str(), front.across, front.towards, world.across, world.towards);
+    CHECK(front.across > 0.9f);
+    CHECK(front.towards > 0.9f);
+    CHECK(std::abs(world.across) < 0.5f);  // fixed in the world: the actor's side
+  }
+  // The demo turned to face +x and -x: still seen from the front.
+  for (float yaw : {90.0f, -90.0f}) {
+    const Seen s = how_seen(turned(make_demo_clip(2.0, 60.0), yaw), 60, false);
+    CAPTURE(yaw);
+    CHECK(s.across > 0.9f);
+    CHECK(s.towards > 0.9f);
+  }
 }
 
 TEST_CASE("facing from the hips: the yaw of the hips' forward on the ground") {

@@ -5,6 +5,8 @@
 # a subfolder; Backspace goes back up; Down and Enter open a file; Esc closes the dialog
 # (then B reaches the viewer again). Checked in the settings the viewer saves on quit: the
 # file opened (recent.0) and the panels (bones toggled by B only once the dialog is gone).
+# Each key waits for the window to report the state it leads to (MOCAP_TEST_STATE), so the
+# test does not depend on the frame rate or on how loaded the machine is.
 # Usage: open_dialog_keys_test.sh MOCAP_VIEWER OUTPUT_DIR CLIP.bvh
 set -euo pipefail
 viewer=$1
@@ -33,39 +35,68 @@ trap cleanup EXIT
 export DISPLAY=$display
 for _ in $(seq 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.1; done
 
-# A short tap, as a person types (the viewer's input queue counts a tap shorter than a
-# frame), then time for the frames to act on it on a loaded machine.
-press() {
-  xdotool key "$1"
-  sleep 0.8
+# Every step waits for the state the window reports ($MOCAP_TEST_STATE: one line, rewritten
+# after each frame whose state changed) instead of sleeping a guessed time: the machine may
+# run the window at 2 fps or at 60, and a key sent before the window can take it (not yet
+# focused, the path field not yet active, a file still loading) would be lost or land
+# elsewhere.
+state_file="$dir/ui-state"
+state() { cat "$state_file" 2> /dev/null || true; }
+# wait_for WHAT PATTERN...: every grep -E pattern must match the state line (60 s at most).
+wait_for() {
+  local what=$1
+  shift
+  for _ in $(seq 600); do
+    local line ok=1
+    line=$(state)
+    for p in "$@"; do grep -Eq -- "$p" <<< "$line" || { ok=0; break; }; done
+    [ $ok -eq 1 ] && return 0
+    sleep 0.1
+  done
+  echo "FAIL: $what: the window never reported '$*' (last state: $(state))"
+  cat "$dir/viewer.log"
+  exit 1
 }
+key() { xdotool key "$1"; }
 
 cd "$dir"
-ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0 \
+MOCAP_TEST_STATE="$state_file" ASAN_OPTIONS=detect_leaks=0:alloc_dealloc_mismatch=0 \
   "$viewer" --config "$dir/settings.ini" --size 1280x720 --panels status,menu > viewer.log 2>&1 &
 viewer_pid=$!
-for _ in $(seq 100); do xdotool search --name mocap-viewer > /dev/null 2>&1 && break; sleep 0.1; done
-sleep 4                                 # the first frames (shader compile, a loaded machine)
-xdotool mousemove 1000 120 click 1      # no window manager: a click gives the window the keys
-sleep 0.5
-press ctrl+o                           # the dialog, the keys in its path field
-sleep 1
-xdotool type --delay 120 "$dir/takes"
-sleep 1
-press Return                            # a folder typed: the browser opens it
+wait_for "the first frame" 'focused='
+# No window manager: the pointer over the window gives it the keys. Moved there until the
+# window reports the mouse where it is (then X delivers its events to it), then a click.
+for _ in $(seq 100); do
+  xdotool mousemove 990 110 mousemove 1000 120
+  sleep 0.3
+  grep -q 'mouse=1000,120 ' "$state_file" 2> /dev/null && break
+done
+wait_for "the window sees the mouse" 'focused=1 mouse=1000,120 '
+xdotool click 1
+key ctrl+o
+wait_for "Ctrl+O: the dialog with the keys in its path field" 'dialog=open' 'typing=1'
+xdotool type --delay 60 "$dir/takes"
+key Return
+wait_for "a typed folder and Enter open it in the browser" "folder=$dir/takes " 'typing=1'
 [ -n "${MOCAP_SHOT:-}" ] && import -window root "$MOCAP_SHOT" || true
-press Down                              # inner/ (folders first)
-press Return                            # into inner/
-press BackSpace                         # back to takes/, on inner/
-press Down                              # a.bvh
-press Return                            # opens it
-sleep 3
-press ctrl+o
-press Escape                            # closes the dialog
-press b                                 # the viewer has the keys again: bones on
-sleep 0.5
-press q
-for _ in $(seq 100); do kill -0 "$viewer_pid" 2> /dev/null || break; sleep 0.1; done
+key Down
+wait_for "Down: the first entry (folders first)" 'highlight=inner( |$)' 'typing=0'
+key Return
+wait_for "Enter on a folder goes into it" "folder=$dir/takes/inner "
+key BackSpace
+wait_for "Backspace: back up, on the folder just left" "folder=$dir/takes " 'highlight=inner( |$)'
+key Down
+wait_for "Down: the file" 'highlight=a\.bvh'
+key Return
+wait_for "Enter on a file opens it" 'dialog=closed' 'loading=0' 'source=.*a\.bvh'
+key ctrl+o
+wait_for "Ctrl+O again" 'dialog=open'
+key Escape
+wait_for "Esc closes the dialog" 'dialog=closed'
+key b                                   # the viewer has the keys again: bones on
+wait_for "B after Esc reaches the viewer" 'panels=[a-z,]*bones'
+key q
+for _ in $(seq 300); do kill -0 "$viewer_pid" 2> /dev/null || break; sleep 0.1; done
 if kill -0 "$viewer_pid" 2> /dev/null; then echo "FAIL: Q did not quit"; cat viewer.log; exit 1; fi
 wait "$viewer_pid" || { echo "FAIL: mocap-viewer exited $?"; cat viewer.log; exit 1; }
 viewer_pid=""

@@ -258,7 +258,7 @@ TEST_CASE("trail at the chosen joint: every point is that joint's FK position") 
                 static_cast<std::size_t>(clip.skeleton.find("RightForeArm")))) > 10.0f);
 }
 
-TEST_CASE("curves keep their bone when the selection is cleared, and hold it while pinned") {
+TEST_CASE("curves keep their bone when the selection is cleared, and several bones stay pinned") {
   viewer::Scene scene;
   scene.avatars.emplace_back();
   scene.avatars[0].set_skeleton(neuron_skeleton({}));
@@ -277,13 +277,36 @@ TEST_CASE("curves keep their bone when the selection is cleared, and hold it whi
   }
   CHECK(scene.curve_joint == fore);
   CHECK(scene.angle_history.size() == 20);  // the curve went on through the cleared selection
-  scene.curve_pinned = true;
+  // Pin the forearm (its curve so far goes with it), then the knee: both stay, each with its
+  // own history, while the selection moves on to a third bone.
+  CHECK(scene.pin_curve(0, fore));
+  CHECK_FALSE(scene.pin_curve(0, fore));  // once
   scene.selected_joint = knee;
   scene.update_curve_bone();
-  CHECK(scene.curve_joint == fore);
-  scene.curve_pinned = false;
-  scene.update_curve_bone();
   CHECK(scene.curve_joint == knee);
+  CHECK(scene.pin_curve(0, knee));
+  const int head = scene.avatars[0].skeleton.find("Head");
+  scene.selected_joint = head;
+  for (std::size_t f = 20; f < 30; ++f) {
+    scene.avatars[0].set_values(demo.frame(f));
+    scene.record_live_samples(static_cast<double>(f) / 60.0);
+  }
+  REQUIRE(scene.pinned_curves.size() == 2);
+  CHECK(scene.pinned_curves[0].joint == fore);
+  CHECK(scene.pinned_curves[0].history.size() == 30);  // 20 before the pin, 10 after
+  CHECK(scene.pinned_curves[1].joint == knee);
+  CHECK(scene.pinned_curves[1].history.size() == 10);  // pinned from another bone's history
+  const Joint& jk = scene.avatars[0].skeleton.joints[static_cast<std::size_t>(knee)];
+  CHECK(scene.pinned_curves[1].history.newest().angles ==
+        joint_rotation_angles(jk, demo.frame(29)));
+  CHECK(scene.curve_joint == head);
+  CHECK(scene.angle_history.size() == 10);
+  // At most kMaxPinnedCurves; unpinning frees a place.
+  for (int j = 1; j < 10; ++j) scene.pin_curve(0, j);
+  CHECK(scene.pinned_curves.size() == viewer::Scene::kMaxPinnedCurves);
+  scene.unpin_curve(0, fore);
+  CHECK_FALSE(scene.curve_pinned(0, fore));
+  CHECK(scene.pinned_curves.size() == viewer::Scene::kMaxPinnedCurves - 1);
 }
 
 TEST_CASE("one frame-count convention: from 0, with the clip's frame count") {

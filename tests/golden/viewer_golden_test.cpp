@@ -199,7 +199,8 @@ TEST_CASE("screenshots are deterministic: the same command gives the same bytes"
 }
 
 TEST_CASE("window mode without a display says so in one line and exits 1") {
-  const RunResult r = run_viewer("", "no_display", "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  // --no-config: the user's own settings file (its warnings) is no part of this.
+  const RunResult r = run_viewer("--no-config", "no_display", "env -u DISPLAY -u WAYLAND_DISPLAY ");
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("--headless --screenshot OUT.png") != std::string::npos);
   CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
