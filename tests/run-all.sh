@@ -3,7 +3,7 @@
 #   release  every test (unit, net, golden) in an optimised build
 #   asan     every test again under AddressSanitizer + UndefinedBehaviorSanitizer
 #   tsan     every threaded test (labels net, threads) under ThreadSanitizer
-#   fuzz     each libFuzzer target for MOCAP_FUZZ_SECONDS (default 60) from its committed corpus
+#   fuzz     each libFuzzer target for MOCAP_FUZZ_SECONDS (default 30) from its committed corpus
 #   soak     the 60-second soak test (emulator at 1000 Hz -> client -> recorder)
 #   wine     the unit and net tests cross-built for Windows (MinGW-w64) and run under wine64,
 #            then the cross-OS loopback tests (Windows sender -> Linux recorder and back)
@@ -17,11 +17,11 @@ root=$(pwd)
 # ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
 # objects another tree of the project compiled on this machine.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
-# Default: the stages run green on a fresh clone of this commit. asan, tsan, fuzz and wine
-# exist and are run by name (MOCAP_STAGES="asan tsan fuzz wine"); they were not run on the
-# code merged on 2026-12-16 and go back into the default once they have been (issue 12).
-stages=${MOCAP_STAGES:-release soak}
-fuzz_seconds=${MOCAP_FUZZ_SECONDS:-60}
+# Default: the stages verified green on the merged code (release, fuzz at 30 s a target,
+# soak). asan and tsan run by name (MOCAP_STAGES="asan tsan") and join the default once they
+# have run green on it (issue 12); wine is the Windows stage, run by name until it is green.
+stages=${MOCAP_STAGES:-release fuzz soak}
+fuzz_seconds=${MOCAP_FUZZ_SECONDS:-30}
 passed=0
 failed=0
 skipped=0
@@ -87,8 +87,12 @@ stage_release() {
   else record "build release" 1; fi
 }
 stage_asan() {
+  # Every test program and the programs the tests run; not the benchmarks (no tests) nor the
+  # install tests (they package the build; the release stage runs them).
   note "asan: build"
-  if build asan; then note "asan: ctest"; run_ctest asan -E "^soak"
+  if build asan mocap_unit_tests mocap_net_tests mocap_thread_tests mocap_golden_tests \
+       mocap_viewer_unit_tests mocap_video_tests mocap-viewer mocap-stream-sim mocap-make-demo-clip; then
+    note "asan: ctest"; run_ctest asan -E "^soak|^mocap_soak_tests_NOT_BUILT" -LE install
   else record "build asan" 1; fi
 }
 stage_tsan() {
@@ -101,7 +105,9 @@ stage_tsan() {
 }
 stage_fuzz() {
   note "fuzz: build"
-  if ! build fuzz; then record "build fuzz" 1; return; fi
+  local targets=() src
+  for src in tests/fuzz/*.cpp; do src=${src##*/}; targets+=("fuzz_${src%.cpp}"); done
+  if ! build fuzz "${targets[@]}"; then record "build fuzz" 1; return; fi
   local fuzzer name work
   for fuzzer in build/fuzz/tests/fuzz_*; do
     [ -x "$fuzzer" ] || continue

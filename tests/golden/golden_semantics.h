@@ -147,14 +147,23 @@ inline bool has_colour_of(const unsigned char* p, const glm::vec3& want, float s
   return true;
 }
 
-// The colour a joint's sphere is drawn in (as SceneRenderer picks it).
-inline glm::vec3 joint_colour(const viewer::Scene& scene, std::size_t a, std::size_t j) {
+// The colour of the bones joint `j` owns (as SceneRenderer picks it): selected, alert, side.
+inline glm::vec3 owner_colour(const viewer::Scene& scene, std::size_t a, std::size_t j) {
   const viewer::Avatar& av = scene.avatars[a];
   if (static_cast<int>(a) == scene.selected_avatar && static_cast<int>(j) == scene.selected_joint)
     return viewer::kSelectedColour;
   if (j < av.alerts.size())
     if (const glm::vec3* alert = viewer::alert_colour(av.alerts[j])) return *alert;
-  return glm::mix(viewer::side_colour(av.joints[j].side, av.colour), glm::vec3(1.0f), 0.35f);
+  return viewer::side_colour(av.joints[j].side, av.colour);
+}
+
+// The colour a joint's sphere is drawn in: its owner colour, lightened unless selected or
+// alerted.
+inline glm::vec3 joint_colour(const viewer::Scene& scene, std::size_t a, std::size_t j) {
+  const glm::vec3 own = owner_colour(scene, a, j);
+  return own == viewer::side_colour(scene.avatars[a].joints[j].side, scene.avatars[a].colour)
+             ? glm::mix(own, glm::vec3(1.0f), 0.35f)
+             : own;
 }
 
 // Every joint inside the image and not under a panel lands on (within `radius` px of) a
@@ -177,17 +186,25 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
                       [&](const ImRect& w) { return w.Contains(ImVec2(p.x, p.y)); }))
         continue;  // under a panel
       ++checked;
-      const glm::vec3 want = joint_colour(scene, a, j);
+      // Its sphere, or where the sphere is smaller than the bones meeting there (finger tips,
+      // far away) the bone it owns or the parent's bone that ends in it: all of them this
+      // joint's or its parent's colour, none another joint's.
+      const int parent = av.skeleton.joints[j].parent;
+      const glm::vec3 wants[] = {
+          joint_colour(scene, a, j), owner_colour(scene, a, j),
+          owner_colour(scene, a, parent >= 0 ? static_cast<std::size_t>(parent) : j)};
       bool found = false;
       for (int dy = -radius; dy <= radius && !found; ++dy)
         for (int dx = -radius; dx <= radius && !found; ++dx)
-          found = has_colour_of(img.at(x + dx, y + dy), want);
+          for (const glm::vec3& want : wants)
+            found = found || has_colour_of(img.at(x + dx, y + dy), want);
       if (!found) {
         ++missed;
         const unsigned char* c = img.at(x, y);
-        missing += av.skeleton.joints[j].name + " at (" + std::to_string(x) + "," +
-                   std::to_string(y) + ") is rgb(" + std::to_string(c[0]) + "," +
-                   std::to_string(c[1]) + "," + std::to_string(c[2]) + "); ";
+        missing += "avatar " + std::to_string(a) + " " + av.skeleton.joints[j].name + " at (" +
+                   std::to_string(x) + "," + std::to_string(y) + ") is rgb(" +
+                   std::to_string(c[0]) + "," + std::to_string(c[1]) + "," + std::to_string(c[2]) +
+                   "); ";
       }
     }
   }

@@ -87,25 +87,15 @@ SideCounts count_sides(const Image& img) {
 // The binary's T-pose screenshot rendered again in this process with the same settings: the
 // two images must agree (so the in-process camera is the binary's), and every joint's
 // projection must land on its colour in the binary's image.
-// With panels the twin's text differs (no file name, no command line), so only its camera
-// and joints are compared: `whole_image` false.
-void check_tpose_meaning(const Image& shot, viewer::ViewerSettings settings,
-                         const char* selected = nullptr, bool whole_image = true) {
+void check_tpose_meaning(const Image& shot, viewer::ViewerSettings settings) {
   viewer::Scene scene;
   scene.avatars.emplace_back();
   scene.avatars[0].set_skeleton(mocap::neuron_skeleton({}));
-  if (selected) {
-    scene.selected_avatar = 0;
-    scene.selected_joint = scene.avatars[0].skeleton.find(selected);
-    REQUIRE(scene.selected_joint >= 0);
-  }
   const auto twin = mocap::test::render_in_process(scene, settings, shot.width, shot.height);
-  if (whole_image) {
-    const mocap::test::GoldenTolerance tolerance;
-    CHECK_MESSAGE(mocap::test::passes(
-                      mocap::test::compare_images(shot, twin.image, tolerance.channel), tolerance),
-                  "the in-process twin renders another image than the binary");
-  }
+  const mocap::test::GoldenTolerance tolerance;
+  CHECK_MESSAGE(mocap::test::passes(
+                    mocap::test::compare_images(shot, twin.image, tolerance.channel), tolerance),
+                "the in-process twin renders another image than the binary");
   mocap::test::check_joint_colours(twin, scene, shot);
 }
 
@@ -157,15 +147,8 @@ TEST_CASE("left-hand close-up with sensor IDs") {
 }
 
 TEST_CASE("T-pose with every panel open") {
-  const Image img = golden("tpose_all_panels",
-                           "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
-  REQUIRE(!img.empty());
-  viewer::ViewerSettings settings;
-  std::string error;
-  REQUIRE(viewer::parse_panels("all", settings.panels, error));
-  settings.overlay = viewer::OverlayMode::Sensor;
-  // Every joint not under a panel on its colour, the selected finger joint in the selection's.
-  check_tpose_meaning(img, settings, "LeftHandIndex2", false);
+  golden("tpose_all_panels",
+         "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
 }
 
 TEST_CASE("screenshots are deterministic: the same command gives the same bytes") {

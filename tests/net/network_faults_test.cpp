@@ -467,7 +467,9 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   MESSAGE(figures);
   std::printf("%s\n", figures);
 
-  CHECK(rate > 2000.0 / kSlowdown);  // it is a flood: far beyond any real sender
+  // It is a flood: frames come far faster than the render loop ticks (most are overwritten),
+  // a bound from this run's own loop rather than a frame rate a loaded machine may not reach.
+  CHECK(rate > 4.0 * static_cast<double>(loops) / flood_s);
   // The rate holds: (nearly) as many 60 Hz ticks as beside any two busy threads, the median
   // period is the tick (or the baseline's), and the tail is no worse than the baseline's,
   // give or take one tick.

@@ -333,16 +333,27 @@ TEST_CASE("a 120 Hz take killed with SIGKILL reads back at the stream's rate") {
     std::this_thread::sleep_for(std::chrono::seconds(60));
     ::_exit(4);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(3500));
+  // Killed once at least 150 frames are on disk, not after a fixed time: a loaded machine or
+  // a sanitizer build takes longer to get there.
+  BvhReadOptions recover;
+  recover.recover = true;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(50);
+  std::size_t on_disk = 0;
+  while (on_disk < 150 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    try {
+      on_disk = read_bvh_file(path, recover).frame_count;
+    } catch (const std::exception&) {
+      on_disk = 0;  // not created yet, or its header not written yet
+    }
+  }
   ::kill(child, SIGKILL);
   int status = 0;
   REQUIRE(::waitpid(child, &status, 0) == child);
   REQUIRE(WIFSIGNALED(status));
-  BvhReadOptions recover;
-  recover.recover = true;
   const Clip back = read_bvh_file(path, recover);
   MESSAGE("after SIGKILL: " << back.frame_count << " frames, frame time " << back.frame_time);
-  CHECK(back.frame_count >= 120);
+  REQUIRE(back.frame_count >= 120);
   CHECK(std::fabs(back.frame_time * 120.0 - 1.0) < 0.02);
   // The frames are the sender's, in order, from wherever the take began.
   std::size_t start = 0;
