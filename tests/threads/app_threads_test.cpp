@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <filesystem>
 #include <functional>
@@ -273,6 +274,9 @@ TEST_CASE("StreamClient::status() from a second consumer thread is refused at on
   const pid_t child = fork();
   REQUIRE(child >= 0);
   if (child == 0) {
+    // The default action for the abort: the test framework's crash handler, inherited over
+    // fork, would catch it (and under TSan report its own handler, exiting 66 instead).
+    std::signal(SIGABRT, SIG_DFL);
     StreamClient::Options o;
     o.connect_on_start = false;
     StreamClient client(o);
