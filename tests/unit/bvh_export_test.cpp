@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_fields.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/bvh/csv_export.h"
@@ -16,27 +17,8 @@
 #include "test_support.h"
 
 using namespace mocap;
-
-namespace {
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t p = line.find(sep, start);
-    out.push_back(line.substr(start, p == std::string::npos ? std::string::npos : p - start));
-    if (p == std::string::npos) return out;
-    start = p + 1;
-  }
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out = split(text, '\n');
-  if (!out.empty() && out.back().empty()) out.pop_back();
-  return out;
-}
-
-}  // namespace
+using mocap::test::lines_of;
+using mocap::test::split;
 
 TEST_CASE("single-frame exports: header plus the one row") {
   const Skeleton s = neuron_skeleton({});

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bvh_text_reader.h"
+#include "csv_fields.h"
 #include "generated_takes.h"
 #include "stream/analysis/sensor_health.h"
 #include "stream/bvh/bvh_reader.h"
@@ -25,26 +26,13 @@
 
 using namespace mocap;
 using mocap::test::generated_takes;
+using mocap::test::split;
+using mocap::test::to_float;
 
 namespace {
 
 bool same_bits(std::span<const float> a, std::span<const float> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string w; std::getline(in, w, sep);) out.push_back(w);
-  return out;
-}
-
-float to_float(const std::string& s) {
-  float v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  REQUIRE(ec == std::errc());
-  REQUIRE(end == s.data() + s.size());
-  return v;
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bvh_text_reader.h"
+#include "csv_fields.h"
 #include "stream/analysis/sensor_health.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
@@ -68,31 +69,6 @@ void check_same_skeleton(const Skeleton& a, const Skeleton& b) {
     for (int k = 0; k < 3; ++k)
       CHECK(same_bits(a.end_sites[e].offset[k], b.end_sites[e].offset[k]));
   }
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t p = line.find(sep, start);
-    out.push_back(line.substr(start, p == std::string::npos ? std::string::npos : p - start));
-    if (p == std::string::npos) return out;
-    start = p + 1;
-  }
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out = split(text, '\n');
-  if (!out.empty() && out.back().empty()) out.pop_back();
-  return out;
-}
-
-float to_float(const std::string& s) {
-  float v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  REQUIRE(ec == std::errc());
-  REQUIRE(end == s.data() + s.size());
-  return v;
 }
 
 Clip shared(const char* name) {
