@@ -26,6 +26,7 @@
 
 using namespace mocap;
 using mocap::test::generated_takes;
+using mocap::test::lines_of;
 using mocap::test::split;
 using mocap::test::to_float;
 
@@ -147,7 +148,7 @@ TEST_CASE("generated takes: the hips' Yposition replaces the OFFSET, positions a
   CHECK(clip.skeleton.joints[0].offset.y != 0.0f);  // or replacing and adding look the same
   std::ostringstream csv;
   write_positions_csv(clip, csv);
-  const auto rows = split(csv.str(), '\n');
+  const auto rows = lines_of(csv.str());
   REQUIRE(rows.size() == clip.frame_count + 1);
   const auto header = split(rows[0], ',');
   CHECK(header[3] == "Hips.y");
@@ -172,7 +173,7 @@ TEST_CASE("generated takes: the hips' Yposition replaces the OFFSET, positions a
     const test::BvhText file = test::read_bvh_text(a.path);
     std::ostringstream angles;
     write_angles_csv(c, angles);
-    const auto lines = split(angles.str(), '\n');
+    const auto lines = lines_of(angles.str());
     REQUIRE(lines.size() == c.frame_count + 1);
     std::size_t different = 0;
     for (std::size_t f = 0; f < c.frame_count; ++f) {
