@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bvh_text_reader.h"
+#include "csv_fields.h"
 #include "generated_takes.h"
 #include "stream/analysis/sensor_health.h"
 #include "stream/bvh/bvh_reader.h"
@@ -25,26 +26,14 @@
 
 using namespace mocap;
 using mocap::test::generated_takes;
+using mocap::test::lines_of;
+using mocap::test::split;
+using mocap::test::to_float;
 
 namespace {
 
 bool same_bits(std::span<const float> a, std::span<const float> b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  for (std::string w; std::getline(in, w, sep);) out.push_back(w);
-  return out;
-}
-
-float to_float(const std::string& s) {
-  float v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  REQUIRE(ec == std::errc());
-  REQUIRE(end == s.data() + s.size());
-  return v;
 }
 
 }  // namespace
@@ -159,7 +148,7 @@ TEST_CASE("generated takes: the hips' Yposition replaces the OFFSET, positions a
   CHECK(clip.skeleton.joints[0].offset.y != 0.0f);  // or replacing and adding look the same
   std::ostringstream csv;
   write_positions_csv(clip, csv);
-  const auto rows = split(csv.str(), '\n');
+  const auto rows = lines_of(csv.str());
   REQUIRE(rows.size() == clip.frame_count + 1);
   const auto header = split(rows[0], ',');
   CHECK(header[3] == "Hips.y");
@@ -184,7 +173,7 @@ TEST_CASE("generated takes: the hips' Yposition replaces the OFFSET, positions a
     const test::BvhText file = test::read_bvh_text(a.path);
     std::ostringstream angles;
     write_angles_csv(c, angles);
-    const auto lines = split(angles.str(), '\n');
+    const auto lines = lines_of(angles.str());
     REQUIRE(lines.size() == c.frame_count + 1);
     std::size_t different = 0;
     for (std::size_t f = 0; f < c.frame_count; ++f) {
