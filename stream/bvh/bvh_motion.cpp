@@ -2,15 +2,13 @@
 // short and long lines, a cut last line when recovering) and its progress calls.
 #include "stream/bvh/bvh_motion.h"
 
-#if __has_include(<sys/mman.h>)
-#include <sys/mman.h>  // the huge-page hint below; Windows has none
-#endif
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <vector>
+
+#include "stream/platform/process.h"
 
 namespace mocap::bvh_detail {
 
@@ -19,17 +17,7 @@ namespace {
 // Asks for transparent huge pages on a large, not yet touched float array: first-touch
 // page faults are then 512 times fewer, which matters when a clip is hundreds of MB.
 void prefer_huge_pages(std::vector<float>& values) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::size_t kHuge = std::size_t{2} << 20;
-  const std::size_t bytes = values.capacity() * sizeof(float);
-  if (bytes < 4 * kHuge) return;
-  const auto begin = reinterpret_cast<std::uintptr_t>(values.data());
-  const std::uintptr_t first = (begin + kHuge - 1) / kHuge * kHuge;
-  const std::uintptr_t last = (begin + bytes) / kHuge * kHuge;
-  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#else
-  (void)values;
-#endif
+  platform::advise_huge_pages(values.data(), values.capacity() * sizeof(float));
 }
 
 }  // namespace

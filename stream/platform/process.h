@@ -1,7 +1,8 @@
 // What a program asks of its process, the same on both systems: its arguments in UTF-8,
-// whether an output is a terminal, its id, where settings go. Implemented in system_posix.cpp and
-// system_win32.cpp.
+// whether an output is a terminal, its id, where settings go, a memory hint. Implemented in
+// system_posix.cpp and system_win32.cpp.
 #pragma once
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 
@@ -18,5 +19,8 @@ bool is_terminal(std::FILE* stream);
 // absolute path), else $HOME/.config elsewhere. Empty when none is set.
 std::filesystem::path user_config_root();
 unsigned long process_id();
+// Asks for transparent huge pages on `bytes` of memory not yet touched (madvise on Linux;
+// nothing where there is no such hint, as on Windows).
+void advise_huge_pages(void* data, std::size_t bytes);
 
 }  // namespace mocap::platform

@@ -1,6 +1,7 @@
 // POSIX side of stream/platform/: open/fstat/read for whole files, open(O_EXCL)/pwrite/
-// fsync/close for takes, and the process's few questions (isatty, getpid, XDG folders).
+// fsync/close for takes, and the process's few questions (isatty, getpid, XDG folders, madvise).
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -117,6 +118,20 @@ bool is_terminal(std::FILE* stream) {
 
 unsigned long process_id() {
   return static_cast<unsigned long>(::getpid());
+}
+
+void advise_huge_pages(void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  if (bytes < 4 * kHuge) return;
+  const auto begin = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t first = (begin + kHuge - 1) / kHuge * kHuge;
+  const std::uintptr_t last = (begin + bytes) / kHuge * kHuge;
+  if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 }  // namespace mocap::platform

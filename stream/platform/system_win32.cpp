@@ -198,4 +198,6 @@ unsigned long process_id() {
   return ::GetCurrentProcessId();
 }
 
+void advise_huge_pages(void*, std::size_t) {}  // large pages need a privilege: no hint
+
 }  // namespace mocap::platform
