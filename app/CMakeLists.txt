@@ -22,7 +22,7 @@ if(MOCAP_BUILD_VIDEO)
   add_library(mocap_video STATIC video_encoder.cpp gif_palette.cpp video_encode_thread.cpp
                                  contact_sheet.cpp progress_bar.cpp interrupt.cpp)
   target_include_directories(mocap_video PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(mocap_video PUBLIC Threads::Threads mocap_platform PRIVATE PkgConfig::FFMPEG
+  target_link_libraries(mocap_video PUBLIC Threads::Threads PRIVATE PkgConfig::FFMPEG
                                                                     mocap_warnings)
 endif()
 
@@ -31,6 +31,9 @@ add_library(mocap_docs STATIC command_docs.cpp program_docs.cpp)
 target_include_directories(mocap_docs PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mocap_docs PRIVATE MOCAP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mocap_docs PRIVATE mocap_cli11 mocap_warnings)
+if(MOCAP_BUILD_VIDEO)
+  target_link_libraries(mocap_video PUBLIC mocap_platform)  # the progress bar's is_terminal
+endif()
 
 add_executable(mocap-viewer viewer_main.cpp viewer_info.cpp viewer_export.cpp viewer_record.cpp
                             viewer_window.cpp viewer_docs.cpp)
