@@ -20,7 +20,7 @@ float clamp_size(float wanted, float fallback, float lo, float hi) {
 
 }  // namespace
 
-void ScreenLayout::update(glm::ivec2 display, const PanelSet& panels) {
+void ScreenLayout::update(glm::ivec2 display, const PanelSet& panels, int curve_plots) {
   display_ = glm::vec2(display);
   panels_ = panels;
   const float W = display_.x, H = display_.y;
@@ -52,9 +52,10 @@ void ScreenLayout::update(glm::ivec2 display, const PanelSet& panels) {
   const float min_view = std::max(120.0f, 0.3f * W);
   const float spare = W - left_end - (has_right_ ? right_w_ + kGap : 0.0f) - min_view;
   if (spare < 0) right_w_ = std::max(0.0f, right_w_ + spare);
-  curves_h_ = panels.curves ? clamp_size(sizes_.bottom, std::clamp(0.16f * H, 110.0f, 260.0f),
-                                         60.0f, 0.35f * H)
-                            : 0.0f;
+  // Each plot beyond the first adds a readable height (the user's own size stays).
+  const float plots_h = std::clamp(0.16f * H, 110.0f, 260.0f) +
+                        static_cast<float>(std::clamp(curve_plots, 1, 4) - 1) * 80.0f;
+  curves_h_ = panels.curves ? clamp_size(sizes_.bottom, plots_h, 60.0f, 0.35f * H) : 0.0f;
   curves_h_ = std::floor(curves_h_);
   const float top = menu_h_;
   const float bottom = H - (panels.status ? status_h_ : 0.0f);

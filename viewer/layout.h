@@ -35,7 +35,9 @@ class ScreenLayout {
   static constexpr float kTimelineOneRowWidth = 860.0f;
 
   // Needs a current ImGui frame (the heights follow the font and the style).
-  void update(glm::ivec2 display, const PanelSet& panels);
+  // `curve_plots`: how many plots the curves panel shows (the strip's default height grows
+  // with them).
+  void update(glm::ivec2 display, const PanelSet& panels, int curve_plots = 1);
   // The splitters and collapse buttons, as small ImGui windows in the gaps; dragging one
   // changes sizes() for the next frame.
   void draw_splitters();

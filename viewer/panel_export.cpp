@@ -122,24 +122,9 @@ void ExportDialog::draw_clip_options(PanelContext& ctx) {
 void FileMenu::draw_export_progress(PanelContext& ctx) {
   const ExportView& job = ctx.scene.export_job;
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  if (job.running) {
-    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.18f), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(std::min(520.0f, display.x - 40), 0), ImGuiCond_Always);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoFocusOnAppearing;
-    if (ImGui::Begin("##exporting", nullptr, flags)) {
-      ImGui::Text("Exporting %s", job.output.c_str());
-      char overlay[32];
-      std::snprintf(overlay, sizeof overlay, "%.0f%%", job.progress * 100.0f);
-      ImGui::ProgressBar(job.progress, ImVec2(-70, 0), overlay);
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel##export")) ctx.requests.cancel_export = true;
-      ImGui::TextDisabled("%s", job.status.c_str());
-    }
-    ImGui::End();
-  }
+  if (job.running && progress_window("##exporting", 0.18f, 520.0f, "Exporting " + job.output,
+                                     job.progress, job.status.c_str()))
+    ctx.requests.cancel_export = true;
   if (!job.error.empty() && job.error_serial != shown_export_error_serial_) {
     shown_export_error_serial_ = job.error_serial;
     ImGui::OpenPopup("Export failed");

@@ -339,28 +339,34 @@ void FileMenu::draw_error(PanelContext& ctx) {
   }
 }
 
+bool progress_window(const char* id, float y_fraction, float width, const std::string& what,
+                     float progress, const char* status) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * y_fraction), ImGuiCond_Always,
+                          ImVec2(0.5f, 0.5f));
+  ImGui::SetNextWindowSize(ImVec2(std::min(width, display.x - 40), 0), ImGuiCond_Always);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoFocusOnAppearing;
+  bool cancel = false;
+  if (ImGui::Begin(id, nullptr, flags)) {
+    ImGui::TextUnformatted(what.c_str());
+    char overlay[32];
+    std::snprintf(overlay, sizeof overlay, "%.0f%%", progress * 100.0f);
+    ImGui::ProgressBar(progress, ImVec2(-70, 0), overlay);
+    ImGui::SameLine();
+    cancel = ImGui::Button("Cancel");
+    if (status) ImGui::TextDisabled("%s", status);
+  }
+  ImGui::End();
+  return cancel;
+}
+
 // Background load: progress and cancel, over everything, never modal (the view keeps going).
 void FileMenu::draw_loading(PanelContext& ctx) {
-  const Scene& scene = ctx.scene;
-  const ImVec2 display = ImGui::GetIO().DisplaySize;
-  const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
-  if (scene.file.loading) {
-    ImGui::SetNextWindowPos(ImVec2(centre.x, display.y * 0.3f), ImGuiCond_Always,
-                            ImVec2(0.5f, 0.5f));
-    ImGui::SetNextWindowSize(ImVec2(std::min(460.0f, display.x - 40), 0), ImGuiCond_Always);
-    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
-                                   ImGuiWindowFlags_NoFocusOnAppearing;
-    if (ImGui::Begin("##loading", nullptr, flags)) {
-      ImGui::Text("Opening %s", scene.file.loading_path.c_str());
-      char overlay[32];
-      std::snprintf(overlay, sizeof overlay, "%.0f%%", scene.file.progress * 100.0f);
-      ImGui::ProgressBar(scene.file.progress, ImVec2(-70, 0), overlay);
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel")) ctx.requests.cancel_load = true;
-    }
-    ImGui::End();
-  }
+  const FileView& file = ctx.scene.file;
+  if (file.loading && progress_window("##loading", 0.3f, 460.0f, "Opening " + file.loading_path,
+                                      file.progress, nullptr))
+    ctx.requests.cancel_load = true;
 }
 
 }  // namespace mocap::viewer

@@ -16,6 +16,7 @@ namespace mocap::viewer {
 void TimelinePanel::draw(PanelContext& ctx) {
   const Scene& scene = ctx.scene;
   const Rect& r = ctx.layout.timeline;
+  if (r.empty()) return;  // closed, or the bottom strip folded away
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |

@@ -204,6 +204,11 @@ class ExportDialog {
   int clip_size_[2] = {0, 0};  // 0: the window's size
 };
 
+// A progress window over everything, never modal (the view keeps going on): what runs, a bar,
+// Cancel and an optional status line under them; true when Cancel was clicked.
+bool progress_window(const char* id, float y_fraction, float width, const std::string& what,
+                     float progress, const char* status);
+
 // The main menu bar (File, View), its dialogs, the error popup and the loading window.
 class FileMenu {
  public:

@@ -175,7 +175,11 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   const auto t_new_frame = Clock::now();
   for (std::string dropped; backend_.take_dropped_path(dropped);) requests_.open_path = dropped;
 
-  layout_.update(backend_.display_size(), settings_.panels);
+  // The curves strip makes room for every plot it shows: the pinned bones and the curve bone.
+  const bool curve_apart =
+      scene.curve_joint >= 0 && !scene.curve_pinned(scene.curve_avatar, scene.curve_joint);
+  layout_.update(backend_.display_size(), settings_.panels,
+                 static_cast<int>(scene.pinned_curves.size()) + (curve_apart ? 1 : 0));
   handle_input(scene);
   rig_.update(scene, delta_seconds);
   avatars_.build(scene);

@@ -29,7 +29,10 @@ void Viewer::handle_input(Scene& scene) {
         scene.selected_joint = -1;
     }
   }
-  if (io.WantCaptureKeyboard || !backend_.interactive()) return;
+  // A dialog (Open, Export, an error) keeps the keys, even between its fields.
+  const bool dialog =
+      ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  if (io.WantCaptureKeyboard || dialog || !backend_.interactive()) return;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
   if (pressed(GLFW_KEY_F)) rig_.frame_all(scene);
   if (pressed(GLFW_KEY_1)) rig_.apply_preset(CameraPreset::Front, scene);

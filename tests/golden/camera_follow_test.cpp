@@ -113,22 +113,30 @@ struct FrontShot {
   std::vector<glm::vec2> joints;  // every joint on screen
   mocap::test::Image image;
 };
-FrontShot front_shot(const Clip& clip, std::size_t frame, bool world) {
+// The front view of `clip` at `frame` in a real viewer, handed to `f`.
+template <class F>
+auto with_front_view(const Clip& clip, std::size_t frame, bool world, F&& f) {
   ViewerSettings s;
   s.camera_world = world;
   OffscreenViewer v(s, 320, 400);
   v.scene.avatars[0].set_skeleton(clip.skeleton);
   v.scene.avatars[0].set_values(clip.frame(frame));
   for (int i = 0; i < 3; ++i) v.frame();
-  FrontShot shot;
-  const Avatar& av = v.scene.avatars[0];
-  for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j)
-    shot.joints.push_back(v.view->project(av.joint_position(j)));
-  glm::ivec2 size;
-  v.view->read_pixels(shot.image.rgba, size);
-  shot.image.width = size.x;
-  shot.image.height = size.y;
-  return shot;
+  return f(v);
+}
+
+FrontShot front_shot(const Clip& clip, std::size_t frame, bool world) {
+  return with_front_view(clip, frame, world, [](OffscreenViewer& v) {
+    FrontShot shot;
+    const Avatar& av = v.scene.avatars[0];
+    for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j)
+      shot.joints.push_back(v.view->project(av.joint_position(j)));
+    glm::ivec2 size;
+    v.view->read_pixels(shot.image.rgba, size);
+    shot.image.width = size.x;
+    shot.image.height = size.y;
+    return shot;
+  });
 }
 
 float worst_joint_difference(const FrontShot& a, const FrontShot& b) {
@@ -188,19 +196,15 @@ struct Seen {
   float towards = 0.0f;  // view-space z of the unit forward of the hips
 };
 Seen how_seen(const Clip& clip, std::size_t frame, bool world) {
-  ViewerSettings s;
-  s.camera_world = world;
-  OffscreenViewer v(s, 320, 400);
-  v.scene.avatars[0].set_skeleton(clip.skeleton);
-  v.scene.avatars[0].set_values(clip.frame(frame));
-  for (int i = 0; i < 3; ++i) v.frame();
-  const glm::mat3 view(v.view->camera().view());
-  const Avatar& av = v.scene.avatars[0];
-  const glm::vec3 line = v.position("LeftArm") - v.position("RightArm");
-  const glm::vec3 forward =
-      glm::mat3(av.pose.joint_global[static_cast<std::size_t>(v.joint("Hips"))]) *
-      glm::vec3(0, 0, 1);
-  return {(view * glm::normalize(line)).x, (view * glm::normalize(forward)).z};
+  return with_front_view(clip, frame, world, [](OffscreenViewer& v) {
+    const glm::mat3 view(v.view->camera().view());
+    const Avatar& av = v.scene.avatars[0];
+    const glm::vec3 line = v.position("LeftArm") - v.position("RightArm");
+    const glm::vec3 forward =
+        glm::mat3(av.pose.joint_global[static_cast<std::size_t>(v.joint("Hips"))]) *
+        glm::vec3(0, 0, 1);
+    return Seen{(view * glm::normalize(line)).x, (view * glm::normalize(forward)).z};
+  });
 }
 
 }  // namespace
