@@ -211,13 +211,17 @@ TEST_CASE("--demo --video --duration: the live view at the stream's rate") {
   CHECK(v.codec == "h264");
   CHECK(v.width == 160);
   REQUIRE(v.frames.size() >= 3);  // as many as the view rendered (llvmpipe sets the pace)
-  // The demo sender streams at 60 Hz: the stream's time base, and ~2 s of it.
-  CHECK(v.rate.num > 0);
+  // The demo sender streams at 60 Hz: the clip's rate is the one measured from the stream
+  // (on a loaded machine the median gap may read a few % short), and ~2 s of it.
+  REQUIRE(v.rate.num > 0);
+  REQUIRE(v.rate.den > 0);
+  const double rate = static_cast<double>(v.rate.num) / v.rate.den;
+  CHECK(rate == doctest::Approx(60.0).epsilon(0.05));
   REQUIRE(v.times_s.size() == v.frames.size());
   CHECK(v.times_s.back() - v.times_s.front() == doctest::Approx(2.0).epsilon(0.4));
-  // Pictures are placed at their frames' receive times: whole 1/60 s steps.
+  // Pictures are placed at their frames' receive times: whole steps of the clip's frame time.
   for (std::size_t i = 1; i < v.times_s.size(); ++i) {
-    const double steps = (v.times_s[i] - v.times_s[0]) * 60.0;
+    const double steps = (v.times_s[i] - v.times_s[0]) * rate;
     CHECK(std::abs(steps - std::round(steps)) < 0.01);
   }
 }
