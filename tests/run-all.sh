@@ -17,10 +17,10 @@ root=$(pwd)
 # ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
 # objects another tree of the project compiled on this machine.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
-# Default: the stages verified green on the merged code (release, fuzz at 30 s a target,
-# soak, wine: the Windows cross-build under wine64). asan and tsan run by name
-# (MOCAP_STAGES="asan tsan") and join the default once they have run green on it (issue 12).
-stages=${MOCAP_STAGES:-release fuzz soak wine}
+# Default: the stages verified green on the merged code (release, tsan, fuzz at 30 s a
+# target, soak, wine: the Windows cross-build under wine64). asan runs by name
+# (MOCAP_STAGES=asan) and joins the default once it has run green on it (issue 12).
+stages=${MOCAP_STAGES:-release tsan fuzz soak wine}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-30}
 passed=0
 failed=0
