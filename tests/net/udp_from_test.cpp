@@ -3,10 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <asio.hpp>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.h"
@@ -40,11 +42,38 @@ bool bind_sender(udp::socket& s, const char* address) {
   return !ec;
 }
 
-// `good` on 127.0.0.1 and `other` on 127.0.0.2; false (said) if 127.0.0.2 is not here.
+// The source address a datagram sent from `from` arrives with on 127.0.0.1, or "" if none
+// arrives within a second.
+std::string arrives_from(udp::socket& from) {
+  asio::io_context io;
+  udp::socket probe(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  probe.non_blocking(true);
+  const char byte = 'p';
+  from.send_to(asio::buffer(&byte, 1), probe.local_endpoint());
+  char got = 0;
+  udp::endpoint sender;
+  for (int i = 0; i < 100; ++i) {
+    asio::error_code ec;
+    if (probe.receive_from(asio::buffer(&got, 1), sender, 0, ec) == 1 && !ec)
+      return sender.address().to_string();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return "";
+}
+
+// `good` on 127.0.0.1 and `other` on 127.0.0.2; false (said) if 127.0.0.2 is not here, or
+// if this system does not keep it as the source of a loopback datagram (Wine binds
+// 127.0.0.2 but delivers its datagrams as from 127.0.0.1: nothing to tell apart there).
 bool bind_good_and_other(udp::socket& good, udp::socket& other) {
   REQUIRE(bind_sender(good, "127.0.0.1"));
-  if (bind_sender(other, "127.0.0.2")) return true;
-  MESSAGE("SKIPPED: cannot bind 127.0.0.2 here (no second loopback address)");
+  if (!bind_sender(other, "127.0.0.2")) {
+    MESSAGE("SKIPPED: cannot bind 127.0.0.2 here (no second loopback address)");
+    return false;
+  }
+  const std::string source = arrives_from(other);
+  if (source == "127.0.0.2") return true;
+  MESSAGE("SKIPPED: a datagram sent from 127.0.0.2 arrives as from '"
+          << source << "' here (Wine does this), so no source can be refused");
   return false;
 }
 
