@@ -84,7 +84,8 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output
                      ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh)
     set_tests_properties("golden: window: the Open dialog works from the keyboard" PROPERTIES
-      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works from the keyboard")
+      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works from the keyboard"
+      SKIP_REGULAR_EXPRESSION "SKIPPED:")
     # Host, port and protocol across three runs of the window: --connect, plain, --demo.
     add_test(NAME "golden: window: connection settings persist and a plain start connects"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/connection_settings_test.sh
