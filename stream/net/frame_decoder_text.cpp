@@ -50,8 +50,11 @@ void FrameDecoder::decode_named(const std::uint8_t* line, std::size_t size, std:
   for (int token = 0; token < 2 && i < size; ++token) {
     if (token == 1 && (is_digit(line[i]) || line[i] == '-' || line[i] == '+' || line[i] == '.'))
       break;  // one name, then the values
-    name_begin = i;
+    // The name's bounds change only once a whole name was read: a second token that is no
+    // name must not move name_begin past the first name's end (found by the fuzzer).
+    const std::size_t begin = i;
     if (!skip_name(line, size, i)) break;
+    name_begin = begin;
     name_end = i;
     while (i < size && is_separator(line[i])) ++i;
   }
