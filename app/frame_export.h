@@ -42,4 +42,9 @@ int export_file_video(const ViewerOptions& o, FrameExportSession& s);
 int export_live_video(const ViewerOptions& o, FrameExportSession& s);
 int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s);
 
+class VideoEncodeThread;
+// The end of a clip, the same for a file and a live stream: an interrupt drops it (130), an
+// encoder error is said (1); 0 when the clip is written.
+int finish_clip(VideoEncodeThread& encoder, const std::string& path);
+
 }  // namespace mocap::app

@@ -112,15 +112,7 @@ int export_file_video(const ViewerOptions& o, FrameExportSession& s) {
     progress.update(i + 1);
   }
   progress.finish();
-  if (interrupted()) {
-    encoder.abort();
-    std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", o.video.c_str());
-    return 130;
-  }
-  if (!encoder.finish(error)) {
-    std::fprintf(stderr, "mocap-viewer: %s: %s\n", o.video.c_str(), error.c_str());
-    return 1;
-  }
+  if (const int code = finish_clip(encoder, o.video)) return code;
   std::printf("wrote %s (%s, %dx%d, %lld frames at %.3f frames/s, frames %zu..%zu)\n",
               o.video.c_str(), to_string(*video_format_for(o.video)), settings.width,
               settings.height, frames, settings.rate.value(), clock.in_frame(), clock.out_frame());
@@ -158,6 +150,20 @@ int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s) {
   }
   std::printf("wrote %s (%dx%d, %zu frames in %d columns)\n", o.contact_sheet.c_str(),
               sheet.width(), sheet.height(), frames.size(), sheet.columns());
+  return 0;
+}
+
+int finish_clip(VideoEncodeThread& encoder, const std::string& path) {
+  if (interrupted()) {
+    encoder.abort();
+    std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", path.c_str());
+    return 130;
+  }
+  std::string error;
+  if (!encoder.finish(error)) {
+    std::fprintf(stderr, "mocap-viewer: %s: %s\n", path.c_str(), error.c_str());
+    return 1;
+  }
   return 0;
 }
 

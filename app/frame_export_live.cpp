@@ -88,15 +88,7 @@ int export_live_video(const ViewerOptions& o, FrameExportSession& s) {
   }
   progress.update(expected);
   progress.finish();
-  if (interrupted()) {
-    encoder.abort();
-    std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", o.video.c_str());
-    return 130;
-  }
-  if (!encoder.finish(error)) {
-    std::fprintf(stderr, "mocap-viewer: %s: %s\n", o.video.c_str(), error.c_str());
-    return 1;
-  }
+  if (const int code = finish_clip(encoder, o.video)) return code;
   std::printf(
       "wrote %s (%s, %dx%d, %llu pictures of %s at %d frames/s; %llu dropped by a full queue, "
       "peak queue %zu)\n",
