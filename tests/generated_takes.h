@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -93,12 +94,27 @@ inline const std::vector<GeneratedTake>& generated_takes() {
     std::filesystem::create_directories(dir);
     auto add = [&](std::string name, Clip clip, std::optional<StreamLayout> layout, bool crlf,
                    bool tabs) {
-      // Written under a name of this process, then renamed: CTest runs test cases in parallel
-      // processes, and each writes the same bytes.
+      // CTest runs test cases in parallel processes, and each makes the same bytes: a file
+      // already there with those bytes is kept; otherwise the text is written under a name of
+      // this process and renamed. On Windows a rename onto a file another process has open
+      // fails; that file is then checked to hold the same bytes.
       const auto path = dir / (name + ".bvh");
-      const auto part = dir / (name + ".bvh." + std::to_string(std::random_device{}()));
-      std::ofstream(part, std::ios::binary) << respelt(clip, crlf, tabs);
-      std::filesystem::rename(part, path);
+      const std::string bytes = respelt(clip, crlf, tabs);
+      auto holds_bytes = [&] {
+        std::ifstream in(path, std::ios::binary);
+        return in && std::string(std::istreambuf_iterator<char>(in), {}) == bytes;
+      };
+      if (!holds_bytes()) {
+        const auto part = dir / (name + ".bvh." + std::to_string(std::random_device{}()));
+        std::ofstream(part, std::ios::binary) << bytes;
+        std::error_code error;
+        std::filesystem::rename(part, path, error);
+        if (error) {
+          std::filesystem::remove(part);
+          if (!holds_bytes())
+            throw std::runtime_error("generated take " + path.string() + ": " + error.message());
+        }
+      }
       all.push_back({std::move(name), path, std::move(clip), layout});
     };
     for (NeuronVariant variant : {NeuronVariant::AxisNeuron, NeuronVariant::AxisStudio})

@@ -36,9 +36,30 @@ void InputQueue::push_scroll(double dx, double dy) {
   push({Kind::Scroll, false, 0, static_cast<float>(dx), static_cast<float>(dy)});
 }
 
+namespace {
+
+bool is_modifier(int key) {
+  switch (key) {
+    case GLFW_KEY_LEFT_CONTROL:
+    case GLFW_KEY_RIGHT_CONTROL:
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT:
+    case GLFW_KEY_LEFT_ALT:
+    case GLFW_KEY_RIGHT_ALT:
+    case GLFW_KEY_LEFT_SUPER:
+    case GLFW_KEY_RIGHT_SUPER:
+      return true;
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
 void InputQueue::replay(ImGuiIO& io) {
   keys_changed_.reset();
   bool buttons_changed[5] = {false, false, false, false, false};
+  bool other_key_changed = false;
   std::size_t used = 0;
   for (; used < events_.size(); ++used) {
     const Event& e = events_[used];
@@ -46,8 +67,14 @@ void InputQueue::replay(ImGuiIO& io) {
       const auto k = static_cast<std::size_t>(e.code);
       if (io.KeysDown[k] == e.down) continue;  // no change (a release after focus loss)
       if (keys_changed_[k]) break;             // this key changed already: next frame
+      // A modifier changing after another key did waits for the next frame, so that the
+      // key is seen with the modifiers it was pressed with: xdotool's ctrl+o (and a quick
+      // hand) releases Ctrl before O, both between two frames.
+      const bool modifier = is_modifier(e.code);
+      if (modifier && other_key_changed) break;
       io.KeysDown[k] = e.down;
       keys_changed_[k] = true;
+      other_key_changed = other_key_changed || !modifier;
     } else if (e.kind == Kind::Button) {
       const auto b = static_cast<std::size_t>(e.code);
       if (buttons_[b] == e.down) continue;

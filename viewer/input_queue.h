@@ -3,7 +3,8 @@
 // once a frame, so a tap shorter than a frame (press and release between two frames, common
 // at 10-30 fps in software rendering) would never be seen. Here each frame applies events in
 // order until one would change a key or button that already changed this frame; the rest
-// wait for the next frame, so every press is seen down for at least one frame.
+// wait for the next frame, so every press is seen down for at least one frame, and with the
+// modifiers (Ctrl, Shift, Alt, Super) that were down when it was pressed.
 #pragma once
 #include <imgui.h>
 

@@ -48,6 +48,24 @@ TEST_CASE("input queue: different keys change in the same frame, repeats are ign
   CHECK(q.pending() == 0);
 }
 
+TEST_CASE("input queue: Ctrl released before O between two frames still makes Ctrl+O") {
+  // xdotool key ctrl+o releases in the order it pressed: Ctrl up comes before O up.
+  ImGuiFixture f;
+  InputQueue q;
+  q.push_key(GLFW_KEY_LEFT_CONTROL, GLFW_PRESS);
+  q.push_key(GLFW_KEY_O, GLFW_PRESS);
+  q.push_key(GLFW_KEY_LEFT_CONTROL, GLFW_RELEASE);
+  q.push_key(GLFW_KEY_O, GLFW_RELEASE);
+  q.replay(f.io());
+  CHECK(f.io().KeysDown[GLFW_KEY_O]);
+  CHECK(f.io().KeyCtrl);  // the frame that sees O down sees Ctrl down too
+  CHECK(q.pending() == 2);  // Ctrl's release waits for the next frame
+  q.replay(f.io());
+  CHECK_FALSE(f.io().KeyCtrl);
+  CHECK_FALSE(f.io().KeysDown[GLFW_KEY_O]);
+  CHECK(q.pending() == 0);
+}
+
 TEST_CASE("input queue: a short click and a held button, in order") {
   ImGuiFixture f;
   InputQueue q;

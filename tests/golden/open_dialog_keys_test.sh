@@ -9,13 +9,6 @@
 # test does not depend on the frame rate or on how loaded the machine is.
 # Usage: open_dialog_keys_test.sh MOCAP_VIEWER OUTPUT_DIR CLIP.bvh
 set -euo pipefail
-# Known open (issue 11): after a file is opened from the dialog with Enter, the next Ctrl+O
-# is not seen in about 2 of 3 runs (the window reports dialog=closed, focused, loading=0).
-# Reported as skipped, by name, until that is found; MOCAP_RUN_KNOWN_OPEN=1 runs it.
-if [ -z "${MOCAP_RUN_KNOWN_OPEN:-}" ]; then
-  echo "SKIPPED: known open (issue 11): a second Ctrl+O after opening a file from the dialog is lost in about 2 of 3 runs; MOCAP_RUN_KNOWN_OPEN=1 runs it"
-  exit 0
-fi
 viewer=$1
 out=$2
 clip=$3
