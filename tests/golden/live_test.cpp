@@ -216,7 +216,13 @@ TEST_CASE("connect, disconnect and reconnect through the panel's requests") {
   // sender's own send stamps in the net suite's 240 Hz test, not against the wall clock).
   REQUIRE(
       pump_until(live, scene, settings, view, [&] { return view.inter_arrival_ms.size() > 30; }));
-  CHECK(view.median_inter_arrival_ms > 0.0);
+  // On a loaded machine frames come in bursts (many in one read, 0 ms apart), so the median
+  // may be 0; the intervals plotted are not all 0.
+  const auto [shortest, longest] =
+      std::minmax_element(view.inter_arrival_ms.begin(), view.inter_arrival_ms.end());
+  CHECK(*shortest >= 0.0f);
+  CHECK(*longest > 0.0f);
+  CHECK(view.median_inter_arrival_ms >= 0.0);
 
   req.clear();
   req.disconnect = true;
