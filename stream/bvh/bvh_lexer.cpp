@@ -52,7 +52,10 @@ WholeNumber parse_whole_number(std::string_view s, std::uint64_t& out) {
   return ec == std::errc() ? WholeNumber::Ok : WholeNumber::TooLarge;
 }
 
-Lexer::Lexer(std::string_view text, std::string_view file) : text_(text), file_(file) {
+Lexer::Lexer(std::string_view text, std::string_view file, bool more_follows)
+    : text_(text), file_(file), more_follows_(more_follows) {
+  // Too short a start to tell a byte order mark from its first bytes.
+  if (more_follows_ && text_.size() < 3) throw TextCut{};
   // A UTF-8 byte order mark (some Windows editors add one) is not part of the text.
   if (text_.starts_with("\xEF\xBB\xBF")) pos_ = line_start_ = 3;
 }
@@ -65,6 +68,7 @@ Token Lexer::next() {
   t.column = pos_ - line_start_ + 1;
   const std::size_t begin = pos_;
   while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+  check_cut();  // the token may go on past the end of this part
   t.text = text_.substr(begin, pos_ - begin);
   return t;
 }
@@ -81,12 +85,14 @@ Token Lexer::peek() {
 std::string_view Lexer::rest_of_line(std::size_t& column) {
   const std::size_t begin = pos_;
   while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+  check_cut();
   column = begin - line_start_ + 1;
   return text_.substr(begin, pos_ - begin);
 }
 
 void Lexer::skip_line() {
   while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
+  check_cut();
   if (pos_ < text_.size()) {
     ++pos_;
     ++line_;
@@ -110,6 +116,7 @@ void Lexer::skip_space() {
     }
     ++pos_;
   }
+  check_cut();
 }
 
 }  // namespace mocap::bvh_detail

@@ -24,10 +24,18 @@ struct Token {
   bool eof() const { return text.empty(); }
 };
 
+// Thrown by a Lexer over the first part of a longer text when it reaches the end of that
+// part: what it was reading may go on past it, so the header is parsed again from a larger
+// part. No BvhError: callers of read_bvh never see it.
+struct TextCut {};
+
 // Whitespace-separated tokens with line and column tracking. Errors throw BvhError.
+// With `more_follows`, `text` is only the start of the text (the file reader's buffer):
+// reaching its end throws TextCut instead of reading a token, a line or the end of file
+// that may not be there, so whatever the lexer returns is what the whole text holds.
 class Lexer {
  public:
-  Lexer(std::string_view text, std::string_view file);
+  Lexer(std::string_view text, std::string_view file, bool more_follows = false);
 
   Token next();
   Token peek();
@@ -49,9 +57,13 @@ class Lexer {
 
  private:
   void skip_space();
+  void check_cut() const {
+    if (more_follows_ && pos_ == text_.size()) throw TextCut{};
+  }
 
   std::string_view text_, file_;
   std::size_t pos_ = 0, line_ = 1, line_start_ = 0;
+  bool more_follows_ = false;
 };
 
 }  // namespace mocap::bvh_detail

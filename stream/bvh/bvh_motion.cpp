@@ -1,5 +1,7 @@
 // MOTION parsing: the frame count and time, then the frame loop with its checks (count,
-// short and long lines, a cut last line when recovering) and its progress calls.
+// short and long lines, a cut last line when recovering) and its progress calls, fed the
+// text a piece at a time. Offsets are from the start of the whole text, so a message, a
+// count check or a progress fraction does not depend on where the pieces were cut.
 #include "stream/bvh/bvh_motion.h"
 
 #include <algorithm>
@@ -19,6 +21,8 @@ namespace {
 void prefer_huge_pages(std::vector<float>& values) {
   platform::advise_huge_pages(values.data(), values.capacity() * sizeof(float));
 }
+
+constexpr std::size_t kCheckEvery = std::size_t{1} << 20;  // bytes between progress calls
 
 }  // namespace
 
@@ -81,111 +85,135 @@ void MotionParser::parse_frame_time() {
   lex_.skip_line();
 }
 
-void MotionParser::parse(const Token& motion_keyword) {
+void MotionParser::parse_header(const Token& motion_keyword, std::size_t total) {
   motion_keyword_ = motion_keyword;
   Token frames_value;
-  const std::uint64_t declared = parse_frame_count(frames_value);
+  declared_ = parse_frame_count(frames_value);
+  frames_text_ = std::string(frames_value.text);
+  frames_line_ = frames_value.line;
+  frames_column_ = frames_value.column;
   parse_frame_time();
-  if (clip_.skeleton.values_per_frame == 0)
-    lex_.fail(motion_keyword_, "the hierarchy declares no channels");
-  read_frames(declared, frames_value);
+  const std::size_t n = clip_.skeleton.values_per_frame;
+  if (n == 0) lex_.fail(motion_keyword_, "the hierarchy declares no channels");
+  total_ = total;
+  p_.start = p_.offset = lex_.pos();
+  remaining_ = total_ - p_.start;
+  // A frame takes at least 2n bytes: n one-digit values, n-1 separators, a line end
+  // (which the last line may lack). So the declared count is checked against the bytes
+  // before anything is reserved from it.
+  room_ = (static_cast<std::uint64_t>(remaining_) + 1) / (2 * n);
+  absurd_ = declared_ > room_;
+  p_.line = lex_.line();
+  p_.eof_line = p_.line;
+  p_.eof_column = p_.start - lex_.line_start() + 1;
+  p_.next_check = p_.start + kCheckEvery;
 }
 
-std::size_t MotionParser::initial_reserve(std::uint64_t declared, std::uint64_t room,
-                                          bool absurd) const {
+std::size_t MotionParser::initial_reserve(std::string_view piece) const {
   // Beyond the room, reserve only what the bytes can hold; a specific error inside the
   // motion, if any, is reported first, and the count itself at the end.
-  std::uint64_t reserve = absurd ? room : declared;
+  std::uint64_t reserve = absurd_ ? room_ : declared_;
   if (options_.recover) {
-    // A recording's count may be stale: estimate the frames from the first line's length.
-    const std::string_view text = lex_.text();
-    const std::size_t start = lex_.pos();
-    const std::size_t remaining = text.size() - start;
-    const void* first_nl = std::memchr(text.data() + start, '\n', remaining);
+    // A recording's count may be stale: estimate the frames from the first line's length
+    // (`piece` holds that line whole, or runs to the end of the text).
+    const void* first_nl = piece.empty() ? nullptr : std::memchr(piece.data(), '\n', piece.size());
     const std::size_t first_line =
-        first_nl
-            ? static_cast<std::size_t>(static_cast<const char*>(first_nl) - text.data()) - start + 1
-            : remaining;
+        first_nl ? static_cast<std::size_t>(static_cast<const char*>(first_nl) - piece.data()) + 1
+                 : remaining_;
     if (first_line > 0) {
-      const std::uint64_t estimate = remaining / first_line + remaining / (first_line * 8) + 16;
-      reserve = std::min<std::uint64_t>(room, std::max(reserve, estimate));
+      const std::uint64_t estimate = remaining_ / first_line + remaining_ / (first_line * 8) + 16;
+      reserve = std::min<std::uint64_t>(room_, std::max(reserve, estimate));
     }
   }
   return static_cast<std::size_t>(reserve);
 }
 
-void MotionParser::read_frames(std::uint64_t declared, const Token& frames_value) {
-  const std::string_view text = lex_.text();
-  const std::size_t n = clip_.skeleton.values_per_frame;
-  Progress p;
-  p.start = lex_.pos();
-  const std::size_t remaining = text.size() - p.start;
-  // A frame takes at least 2n bytes: n one-digit values, n-1 separators, a line end
-  // (which the last line may lack). So the declared count is checked against the bytes
-  // before anything is reserved from it.
-  const std::uint64_t room = (static_cast<std::uint64_t>(remaining) + 1) / (2 * n);
-  const bool absurd = declared > room;
+void MotionParser::reserve_frames(std::string_view piece) {
   // Reserved, not filled: pages are touched only as frames are written, so an
   // over-estimate costs address space, not memory.
-  p.capacity = initial_reserve(declared, room, absurd);
-  clip_.values.reserve(p.capacity * n);
+  p_.capacity = initial_reserve(piece);
+  clip_.values.reserve(p_.capacity * clip_.skeleton.values_per_frame);
   prefer_huge_pages(clip_.values);
+  p_.reserved = true;
+}
 
-  constexpr std::size_t kCheckEvery = std::size_t{1} << 20;  // bytes between progress calls
-  std::size_t next_check = p.start + kCheckEvery;
-  p.line = lex_.line();
-  p.eof_line = p.line;
-  p.eof_column = p.start - lex_.line_start() + 1;
-  std::size_t offset = p.start;
-  while (offset < text.size()) {
-    Line l;
-    l.offset = offset;
-    const char* begin = text.data() + offset;
-    const char* nl = static_cast<const char*>(std::memchr(begin, '\n', text.size() - offset));
-    l.terminated = nl != nullptr;
-    l.text =
-        std::string_view(begin, nl ? static_cast<std::size_t>(nl - begin) : text.size() - offset);
-    offset += l.text.size() + (l.terminated ? 1 : 0);
-    if (!take_line(l, declared, p)) break;
-    p.eof_line = l.terminated ? p.line + 1 : p.line;
-    p.eof_column = l.terminated ? 1 : l.text.size() + 1;
-    ++p.line;
-    if (offset >= next_check) {
-      next_check = offset + kCheckEvery;
-      if (options_.progress &&
-          !options_.progress(static_cast<double>(offset) / static_cast<double>(text.size())))
-        lex_.fail(p.line, 1, "cancelled");
-    }
+std::size_t MotionParser::feed(std::string_view piece, bool last) {
+  if (p_.stopped) return piece.size();
+  const auto find_nl = [&](std::size_t from) {
+    return from == piece.size() ? nullptr
+                                : static_cast<const char*>(
+                                      std::memchr(piece.data() + from, '\n', piece.size() - from));
+  };
+  if (!p_.reserved) {
+    if (!last && !find_nl(0)) return 0;  // the first line, which the estimate reads, goes on
+    reserve_frames(piece);
   }
-  check_count(declared, frames_value, remaining, room, absurd, p);
-  clip_.values.resize(p.frame * n);  // drops a slot left by a blank or dropped last line
-  clip_.frame_count = p.frame;
+  std::size_t used = 0;
+  while (used < piece.size()) {
+    const char* nl = find_nl(used);
+    if (!nl && !last) break;  // the line goes on in the next piece
+    Line l;
+    l.offset = p_.offset + used;
+    l.terminated = nl != nullptr;
+    l.text = piece.substr(
+        used, nl ? static_cast<std::size_t>(nl - (piece.data() + used)) : piece.size() - used);
+    used += l.text.size() + (l.terminated ? 1 : 0);
+    if (!take_line(l)) {
+      p_.stopped = true;  // only an unterminated last line stops it: the rest is used up
+      return piece.size();
+    }
+    after_line(l);
+  }
+  p_.offset += used;
+  return used;
+}
+
+// The end-of-text position and the progress call after a line taken.
+void MotionParser::after_line(const Line& l) {
+  p_.eof_line = l.terminated ? p_.line + 1 : p_.line;
+  p_.eof_column = l.terminated ? 1 : l.text.size() + 1;
+  ++p_.line;
+  const std::size_t offset = l.offset + l.text.size() + (l.terminated ? 1 : 0);
+  if (offset >= p_.next_check) {
+    p_.next_check = offset + kCheckEvery;
+    if (options_.progress &&
+        !options_.progress(static_cast<double>(offset) / static_cast<double>(total_)))
+      lex_.fail(p_.line, 1, "cancelled");
+  }
+}
+
+void MotionParser::finish() {
+  check_count();
+  // Drops a slot left by a blank or dropped last line.
+  clip_.values.resize(p_.frame * clip_.skeleton.values_per_frame);
+  clip_.frame_count = p_.frame;
   if (options_.progress) options_.progress(1.0);
 }
 
 // Past the declared count only blank lines may follow, unless recovering; below it the
 // reservation was capped by the bytes (an absurd count), so grow.
-void MotionParser::grow(const Line& l, std::uint64_t declared, Progress& p) {
+void MotionParser::grow(const Line& l) {
   const MotionLineResult blank = parse_motion_line(l.text, {});
   if (blank.ok()) return;
-  if (!options_.recover && p.frame >= declared)
-    lex_.fail(p.line, blank.error_column + 1,
-              "more frames than the " + std::to_string(declared) + " declared by 'Frames:'");
+  if (!options_.recover && p_.frame >= declared_)
+    lex_.fail(p_.line, blank.error_column + 1,
+              "more frames than the " + std::to_string(declared_) + " declared by 'Frames:'");
   // Grow once by the frames the rest of the text likely holds (at the average line length
   // so far), never past what its bytes can hold.
   const std::size_t n = clip_.skeleton.values_per_frame;
-  const std::size_t left = lex_.text().size() - l.offset;
+  const std::size_t left = total_ - l.offset;
   const std::size_t room_left = (left + 1) / (2 * n);
   const std::size_t average =
-      p.frame > 0 ? std::max<std::size_t>(1, (l.offset - p.start) / p.frame) : 2 * n;
+      p_.frame > 0 ? std::max<std::size_t>(1, (l.offset - p_.start) / p_.frame) : 2 * n;
   const std::size_t likely = left / average + left / (average * 8) + 16;
-  p.capacity += std::max<std::size_t>(1, std::min(likely, room_left));
-  clip_.values.reserve(p.capacity * n);
+  p_.capacity += std::max<std::size_t>(1, std::min(likely, room_left));
+  clip_.values.reserve(p_.capacity * n);
   prefer_huge_pages(clip_.values);
 }
 
-bool MotionParser::take_line(const Line& l, std::uint64_t declared, Progress& p) {
-  if (p.frame == p.capacity) grow(l, declared, p);
+bool MotionParser::take_line(const Line& l) {
+  Progress& p = p_;
+  if (p.frame == p.capacity) grow(l);
   if (p.frame >= p.capacity) return true;  // a blank line past the reservation
   const std::size_t n = clip_.skeleton.values_per_frame;
   const bool cut = options_.recover && !l.terminated;  // a partial last line may be dropped
@@ -202,7 +230,7 @@ bool MotionParser::take_line(const Line& l, std::uint64_t declared, Progress& p)
     fail_value(p.line, l.text, r, p.frame);
   }
   if (r.count == n) {
-    if (cut && p.frame >= declared) {
+    if (cut && p.frame >= declared_) {
       clip_.warnings.push_back("dropped the unterminated last line " + std::to_string(p.line) +
                                ": it lies beyond the declared frame count and may be cut");
       return false;
@@ -223,25 +251,23 @@ bool MotionParser::take_line(const Line& l, std::uint64_t declared, Progress& p)
   return true;
 }
 
-void MotionParser::check_count(std::uint64_t declared, const Token& frames_value,
-                               std::size_t remaining, std::uint64_t room, bool absurd,
-                               const Progress& p) {
+void MotionParser::check_count() {
   const std::size_t n = clip_.skeleton.values_per_frame;
-  if (p.frame < declared && absurd && !options_.recover) {
-    lex_.fail(frames_value, "Frames: " + std::string(frames_value.text) +
-                                " declares more frames than the remaining " +
-                                std::to_string(remaining) + " bytes can hold (at most " +
-                                std::to_string(room) + " frames of " + std::to_string(n) +
-                                " values)");
+  if (p_.frame < declared_ && absurd_ && !options_.recover) {
+    lex_.fail(frames_line_, frames_column_,
+              "Frames: " + frames_text_ + " declares more frames than the remaining " +
+                  std::to_string(remaining_) + " bytes can hold (at most " + std::to_string(room_) +
+                  " frames of " + std::to_string(n) + " values)");
   }
-  if (p.frame < declared) {
-    const std::string what = "the file ends after " + std::to_string(p.frame) + " of " +
-                             std::to_string(declared) + " declared frames";
-    if (!options_.recover) lex_.fail(p.eof_line, p.eof_column, what);
+  if (p_.frame < declared_) {
+    const std::string what = "the file ends after " + std::to_string(p_.frame) + " of " +
+                             std::to_string(declared_) + " declared frames";
+    if (!options_.recover) lex_.fail(p_.eof_line, p_.eof_column, what);
     clip_.warnings.push_back(what);
-  } else if (p.frame > declared) {
-    clip_.warnings.push_back("kept " + std::to_string(p.frame - declared) + " frames beyond the " +
-                             std::to_string(declared) + " declared by 'Frames:'");
+  } else if (p_.frame > declared_) {
+    clip_.warnings.push_back("kept " + std::to_string(p_.frame - declared_) +
+                             " frames beyond the " + std::to_string(declared_) +
+                             " declared by 'Frames:'");
   }
 }
 

@@ -31,7 +31,8 @@ struct BvhReadOptions {
   // Called now and then while reading motion with the fraction of the text done; return
   // false to cancel (read_bvh then throws BvhError "cancelled").
   std::function<bool(double fraction)> progress;
-  // read_bvh_file refuses a larger file (a clear error instead of exhausting memory).
+  // read_bvh_file refuses a larger file (a clear error instead of exhausting memory on
+  // its float data).
   std::uint64_t max_file_bytes = std::uint64_t{8} << 30;
 };
 
@@ -46,10 +47,14 @@ inline constexpr std::size_t kBvhMaxNameLength = 1024;  // bytes of a joint name
 // every real writer does that, and it is what lets an error name the frame that is short.
 Clip read_bvh(std::string_view text, std::string_view file_name = "<memory>",
               const BvhReadOptions& options = {});
-// Reads the whole file into memory (peak memory: the file plus the float data), then
-// parses it as read_bvh does. A pipe, a device or a directory is refused before anything
-// is read ("file: is not a regular file (a character device)"), and so is a file larger
-// than options.max_file_bytes; a file that becomes shorter while it is read is an error.
+// Reads the file through one reused buffer of about 1 MB (grown only for a header or a
+// single line longer than that), parsing each piece straight into the float array: peak
+// memory is the float data plus the buffer, whatever the file's size. Same clip, warnings
+// and errors as read_bvh of the file's bytes. A pipe, a device or a directory is refused
+// before anything is read ("file: is not a regular file (a character device)"), and so is
+// a file larger than options.max_file_bytes; a file that becomes shorter while it is read
+// is an error ("the file became shorter while it was read (X of Y bytes)"), one that grows
+// is read as far as the size it had when it was opened.
 Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 }  // namespace mocap

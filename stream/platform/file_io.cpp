@@ -1,8 +1,9 @@
-// The file-access layer written once for both systems: whole-file reads with their bounds
-// and checks, and take files (create, append, patch, sync, close) with their messages, on
-// the system calls of native_file.h.
+// The file-access layer written once for both systems: reads in pieces or whole with their
+// bounds and checks, and take files (create, append, patch, sync, close) with their
+// messages, on the system calls of native_file.h.
 #include "stream/platform/file_io.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "stream/platform/native_file.h"
@@ -26,15 +27,6 @@ const char* kind_words(native::Kind kind) {
   }
 }
 
-// Closes on every path out of read_whole_file.
-struct ReadingFile {
-  native::File file = native::kNoFile;
-  ~ReadingFile() {
-    std::string ignored;
-    if (file != native::kNoFile) native::close(file, ignored);
-  }
-};
-
 }  // namespace
 
 std::filesystem::path utf8_path(std::string_view name) {
@@ -46,18 +38,22 @@ std::string utf8_string(const std::filesystem::path& path) {
   return std::string(name.begin(), name.end());
 }
 
-bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
-                     std::string& error) {
-  out = FileBytes{};
+FileReader::~FileReader() {
+  std::string ignored;
+  if (file_ != native::kNoFile) native::close(file_, ignored);
+}
+
+bool FileReader::open(const std::filesystem::path& path, std::uint64_t max_bytes,
+                      std::string& error) {
   std::string words;
-  ReadingFile reading{native::open_for_reading(path, words)};
-  if (reading.file == native::kNoFile) {
+  file_ = native::open_for_reading(path, words);
+  if (file_ == native::kNoFile) {
     error = "cannot open: " + words;
     return false;
   }
   native::Kind kind{};
   std::uint64_t size = 0;
-  if (!native::inspect(reading.file, kind, size, words)) {
+  if (!native::inspect(file_, kind, size, words)) {
     error = "cannot stat: " + words;
     return false;
   }
@@ -74,21 +70,43 @@ bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes,
             std::to_string(size) + " bytes)";
     return false;
   }
-  out.data.reset(new char[size > 0 ? size : 1]);
-  std::size_t done = 0;
-  while (done < size) {
-    const std::int64_t got =
-        native::read_some(reading.file, out.data.get() + done, size - done, words);
-    if (got <= 0) {
-      error = got < 0 ? "cannot read: " + words
-                      : "the file became shorter while it was read (" + std::to_string(done) +
-                            " of " + std::to_string(size) + " bytes)";
-      out = FileBytes{};
+  size_ = size;
+  offset_ = 0;
+  return true;
+}
+
+bool FileReader::read(char* into, std::size_t max, std::size_t& got, std::string& error) {
+  got = 0;
+  const std::size_t want = static_cast<std::size_t>(std::min<std::uint64_t>(max, size_ - offset_));
+  std::string words;
+  while (got < want) {
+    const std::int64_t n = native::read_some(file_, into + got, want - got, words);
+    if (n <= 0) {
+      error = n < 0
+                  ? "cannot read: " + words
+                  : "the file became shorter while it was read (" + std::to_string(offset_ + got) +
+                        " of " + std::to_string(size_) + " bytes)";
       return false;
     }
-    done += static_cast<std::size_t>(got);
+    got += static_cast<std::size_t>(n);
   }
-  out.size = done;
+  offset_ += got;
+  return true;
+}
+
+bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
+                     std::string& error) {
+  out = FileBytes{};
+  FileReader reader;
+  if (!reader.open(path, max_bytes, error)) return false;
+  const std::size_t size = static_cast<std::size_t>(reader.size());
+  out.data.reset(new char[size > 0 ? size : 1]);
+  std::size_t got = 0;
+  if (!reader.read(out.data.get(), size, got, error)) {
+    out = FileBytes{};
+    return false;
+  }
+  out.size = got;
   return true;
 }
 

@@ -1,5 +1,6 @@
-// The one file-access layer of stream/: a whole file read into memory (regular files only,
-// with a size bound) and a take file written, patched in place and synced. The interface
+// The one file-access layer of stream/: a regular file read front to back in pieces or
+// whole (regular files only, with a size bound) and a take file written, patched in place
+// and synced. The interface
 // holds no POSIX or Win32 type: file_io.cpp implements it once, on the few system calls of
 // native_file.h (system_posix.cpp, system_win32.cpp). Names are UTF-8 on both systems.
 #pragma once
@@ -27,12 +28,38 @@ struct FileBytes {
 // Larger files are refused rather than read (a clip of 60 min at 120 Hz is about 1 GB).
 inline constexpr std::uint64_t kDefaultMaxFileBytes = std::uint64_t{8} << 30;
 
-// Reads the whole of a regular file into `out`. On failure returns false and sets `error`
-// to words without the path: "cannot open: No such file or directory", "is a directory",
-// "is not a regular file (a character device)", "is larger than the 8589934592-byte
-// limit", "the file became shorter while it was read (12 of 400 bytes)", ... A pipe or a
-// device is refused before anything is read, so /dev/zero costs no memory. A file that
-// grows while it is read gives the bytes it had when it was opened.
+// A regular file read front to back in pieces into the caller's buffer (the BVH reader's
+// bounded buffer), up to the size it had when it was opened: a file that grows meanwhile
+// gives the bytes it had then, one that shrinks is an error. Not thread-safe.
+class FileReader {
+ public:
+  FileReader() = default;
+  ~FileReader();  // closes
+  FileReader(const FileReader&) = delete;
+  FileReader& operator=(const FileReader&) = delete;
+
+  // Opens `path` and checks it. On failure returns false and sets `error` to words without
+  // the path: "cannot open: No such file or directory", "is a directory", "is not a regular
+  // file (a character device)", "is larger than the 8589934592-byte limit (9000000000
+  // bytes)", ... A pipe or a device is refused before anything is read, so /dev/zero costs
+  // no memory and a FIFO without a writer does not hang.
+  bool open(const std::filesystem::path& path, std::uint64_t max_bytes, std::string& error);
+  // Reads min(max, size() - offset()) bytes into `into` (several system reads if need be)
+  // and sets `got`. False with `error` on a read error or "the file became shorter while
+  // it was read (12 of 400 bytes)".
+  bool read(char* into, std::size_t max, std::size_t& got, std::string& error);
+
+  std::uint64_t size() const { return size_; }      // bytes when it was opened
+  std::uint64_t offset() const { return offset_; }  // bytes read so far
+  bool at_end() const { return offset_ == size_; }
+
+ private:
+  std::intptr_t file_ = -1;  // native_file.h's File
+  std::uint64_t size_ = 0, offset_ = 0;
+};
+
+// Reads the whole of a regular file into `out` through a FileReader (same refusals and
+// messages). Peak memory is the file's size; the BVH reader reads in pieces instead.
 bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
                      std::string& error);
 
