@@ -1,4 +1,4 @@
-// POSIX side of stream/platform/: open/fstat/read for whole files, open(O_EXCL)/pwrite/
+// POSIX side of stream/platform/: open/fstat/read for reading files, open(O_EXCL)/pwrite/
 // fsync/close for takes, and the process's few questions (isatty, getpid, XDG folders, madvise).
 #include <fcntl.h>
 #include <sys/mman.h>

@@ -1,4 +1,4 @@
-// Win32 side of stream/platform/: CreateFileW/ReadFile for whole files, CreateFileW
+// Win32 side of stream/platform/: CreateFileW/ReadFile for reading files, CreateFileW
 // (CREATE_NEW)/WriteFile at explicit offsets/FlushFileBuffers/CloseHandle for takes, and the
 // process: the wide command line in UTF-8, LF output, _isatty. Paths go to the wide (UTF-16)
 // API as std::filesystem::path holds them. Errors use the POSIX side's words where one

@@ -151,7 +151,7 @@ TEST_CASE("read_bvh_pieces: the corpus of bad and valid files reads as read_bvh 
   }
 }
 
-TEST_CASE("read_bvh_pieces: a 10 MB take through buffers smaller than a line and odd sizes") {
+TEST_CASE("read_bvh_pieces: the 8 MB take through buffers smaller than a line and odd sizes") {
   // About 2 KB a line: a 1-byte buffer grows to hold one line, 4093 holds one or two, the
   // others cut lines at places that move from buffer to buffer. Progress calls and a cancel
   // land on the same lines as in memory.
