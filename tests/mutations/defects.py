@@ -18,8 +18,12 @@ DEFECTS = {
     "euler-extrinsic": (
         "rotation channels compose extrinsically (R = Rz*Rx*Ry for YXZ)",
         [("stream/model/euler.h",
-          "void then(Axis axis, float degrees) { rotation = rotation * axis_rotation(axis, degrees); }",
-          "void then(Axis axis, float degrees) { rotation = axis_rotation(axis, degrees) * rotation; }")]),
+          "  glm::mat3 rotation = glm::mat3(1.0f);\n  bool identity = true;\n"
+          "  void then(Axis axis, float degrees) {\n"
+          "    rotation = identity ? about(axis, degrees) : rotation * about(axis, degrees);",
+          "  glm::mat3 rotation = glm::mat3(1.0f);\n  bool identity = true;\n"
+          "  void then(Axis axis, float degrees) {\n"
+          "    rotation = identity ? about(axis, degrees) : about(axis, degrees) * rotation;")]),
     "recorder-drops-a-frame": (
         "the recorder silently drops the 8th frame it is given",
         [("stream/net/recorder.cpp",
