@@ -243,7 +243,43 @@ struct OverlayPartsCodec {  // --overlay-parts all|body|hands: the two label che
                                                 : "all";
   }
 };
+struct OrbitCodec {  // --orbit YAW,PITCH,DISTANCE[,X,Y,Z]: a free camera
+  static bool parse(ViewerOptions& o, std::string_view t) {
+    float v[6];
+    std::size_t n = 0;
+    for (std::size_t at = 0;; at = t.find(',', at) + 1) {
+      if (n == 6) return false;
+      const std::size_t end = std::min(t.find(',', at), t.size());
+      const auto [stop, ec] = std::from_chars(t.data() + at, t.data() + end, v[n]);
+      if (ec != std::errc() || stop != t.data() + end || !std::isfinite(v[n])) return false;
+      ++n;
+      if (end == t.size()) break;
+    }
+    if ((n != 3 && n != 6) || v[2] <= 0.0f) return false;
+    viewer::OrbitView view{v[0], v[1], v[2], std::nullopt};
+    if (n == 6) view.target = glm::vec3(v[3], v[4], v[5]);
+    o.view.orbit = view;
+    return true;
+  }
+  static std::string format(const ViewerOptions& o) {
+    if (!o.view.orbit) return {};
+    const viewer::OrbitView& v = *o.view.orbit;
+    std::string text;
+    auto add = [&](float x) {  // the shortest text that reads back as the same float
+      char buf[32];
+      if (!text.empty()) text += ',';
+      text.append(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
+    };
+    add(v.yaw_deg);
+    add(v.pitch_deg);
+    add(v.distance);
+    if (v.target)
+      for (int k = 0; k < 3; ++k) add((*v.target)[k]);
+    return text;
+  }
+};
 using avatars_codec = AvatarsCodec;
+using orbit_codec = OrbitCodec;
 using size_codec = SizeCodec;
 using camera_codec = CameraCodec;
 using camera_facing_codec = CameraFacingCodec;

@@ -63,6 +63,8 @@ OptionInfo make_info(std::string flags, std::string ini_key, std::string_view do
       info.implicit_value = value;
     } else if (key == "excludes") {
       info.excludes = value;
+    } else if (key == "expect") {
+      info.expect = value;
     }
   }
   return info;
@@ -140,6 +142,7 @@ std::string domain_text(const OptionInfo& r) {
   if (r.positive) return "a positive number";
   if (r.nonneg) return "a number >= 0";
   if (r.size) return "WxH, e.g. 1280x720";
+  if (!r.expect.empty()) return r.expect;
   return "valid";
 }
 

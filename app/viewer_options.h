@@ -36,7 +36,8 @@ namespace mocap::app {
 // Domain mini-language, ';' separated: "choices:a|b" (allowed words, in help order),
 // "icase" (the command line also takes them in any case), "range:MIN..MAX", "positive",
 // "nonneg", "nonempty", "list" (a comma list: items trimmed, empty ones dropped),
-// "implicit:V" (the flag alone means V), "excludes:--other", "size" (WxH).
+// "implicit:V" (the flag alone means V), "excludes:--other", "size" (WxH), "expect:WORDS"
+// (what an error says a value of a CUSTOM row should be).
 // Help texts are the command line's, word for word.
 // clang-format off
 #define MOCAP_VIEWER_OPTIONS(FIELD, BOUND, CUSTOM)                                              \
@@ -78,6 +79,10 @@ namespace mocap::app {
   FIELD(frame, int, 0, "--frame", "", "", "frame to show or start playback at")                \
   CUSTOM(camera, camera, "--camera", "", "choices:front|side|top|left-hand|right-hand|follow", \
          "front|side|top|left-hand|right-hand|follow")                                         \
+  CUSTOM(orbit, orbit, "--orbit", "",                                                         \
+         "expect:YAW,PITCH,DISTANCE or YAW,PITCH,DISTANCE,X,Y,Z (numbers, DISTANCE > 0)",     \
+         "a free camera YAW,PITCH,DISTANCE[,X,Y,Z] (degrees, cm; X,Y,Z: the point it turns "  \
+         "about, default the framed skeleton's centre), as File > Export passes it")           \
   CUSTOM(camera_facing, camera_facing, "--camera-facing", "", "choices:actor|world",          \
          "front/side/top and the hand close-ups turn with the actor's facing (actor, the "     \
          "default) or stay fixed in the world (world)")                                        \
@@ -185,6 +190,7 @@ struct OptionInfo {
   bool size = false;
   std::optional<double> min, max;
   std::string implicit_value, excludes;
+  std::string expect;  // "expect:WORDS": what an error says the value should be
   bool persists() const { return !ini_key.empty(); }
   bool on_command_line() const { return !flags.empty(); }
 };

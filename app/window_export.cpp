@@ -44,6 +44,11 @@ std::vector<std::string> export_arguments(const ViewerOptions& base,
   args.insert(args.end(), {"--range", std::to_string(playback.clock().in_frame()) + ":" +
                                           std::to_string(playback.clock().out_frame())});
   if (playback.root_in_place) args.push_back("--root-in-place");
+  if (request.orbit) {  // the camera the user orbited to, not the preset it started from
+    ViewerOptions free_camera;
+    free_camera.view.orbit = request.orbit;
+    args.insert(args.end(), {"--orbit", *get_option(free_camera, "orbit")});
+  }
   const viewer::Avatar& av = scene.avatars[0];
   auto joint_name = [&](int j) { return av.skeleton.joints[static_cast<std::size_t>(j)].name; };
   const int joints = static_cast<int>(av.skeleton.joints.size());

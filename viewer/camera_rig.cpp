@@ -212,6 +212,19 @@ bool CameraRig::apply_hand(const Scene& scene, Side side) {
 }
 
 void CameraRig::apply_preset(CameraPreset preset, const Scene& scene) {
+  settings_.orbit.reset();  // the user's choice replaces the command line's --orbit
+  place_preset(preset, scene);
+}
+
+void CameraRig::apply_orbit(const OrbitView& o) {
+  camera_.set_angles(o.yaw_deg, o.pitch_deg);
+  camera_.distance = o.distance;
+  if (o.target) camera_.target = *o.target;
+  free_ = true;
+  follow_active_ = false;
+}
+
+void CameraRig::place_preset(CameraPreset preset, const Scene& scene) {
   settings_.camera = preset;
   free_ = false;
   zoom_ = 1.0f;
@@ -232,6 +245,7 @@ void CameraRig::apply_preset(CameraPreset preset, const Scene& scene) {
 }
 
 void CameraRig::frame_all(const Scene& scene) {
+  settings_.orbit.reset();
   if (!free_ && !is_hand(settings_.camera)) {
     apply_preset(settings_.camera, scene);
     return;
@@ -280,7 +294,8 @@ void CameraRig::update(const Scene& scene, float dt) {
   const bool changed = scene_changed(scene);
   if (pending_ || changed) {
     pending_ = false;
-    apply_preset(settings_.camera, scene);
+    place_preset(settings_.camera, scene);
+    if (settings_.orbit) apply_orbit(*settings_.orbit);
     return;
   }
   Aim a;
@@ -298,20 +313,28 @@ void CameraRig::update(const Scene& scene, float dt) {
 }
 
 void CameraRig::orbit(float dx_px, float dy_px) {
+  settings_.orbit.reset();
   camera_.rotate(dx_px, dy_px);
   free_ = true;
   follow_active_ = false;
 }
 
 void CameraRig::pan(float dx_px, float dy_px) {
+  settings_.orbit.reset();
   camera_.pan(dx_px, dy_px, layout_.view_rect().w);
   free_ = true;
   follow_active_ = false;
 }
 
 void CameraRig::zoom(float wheel_steps) {
+  settings_.orbit.reset();
   camera_.zoom(wheel_steps);
   if (!free_) zoom_ = std::clamp(zoom_ * std::pow(0.88f, wheel_steps), 0.01f, 100.0f);
+}
+
+std::optional<OrbitView> CameraRig::free_view() const {
+  if (!free_) return std::nullopt;
+  return OrbitView{camera_.yaw_deg, camera_.pitch_deg, camera_.distance, camera_.target};
 }
 
 std::string_view CameraRig::mode_name() const {

@@ -8,6 +8,7 @@
 #pragma once
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -37,7 +38,12 @@ class CameraRig {
   OrbitCamera& camera() { return camera_; }
   const OrbitCamera& camera() const { return camera_; }
   // Sets settings.camera and moves the camera there at once; the view follows from now on.
+  // Forgets settings.orbit (as the user's other camera moves do).
   void apply_preset(CameraPreset preset, const Scene& scene);
+  // The camera where `o` puts it (free): what --orbit asks, and what a window export passes.
+  void apply_orbit(const OrbitView& o);
+  // The free camera as an OrbitView (angles, distance, target); nullopt when not free.
+  std::optional<OrbitView> free_view() const;
   // F: frames every avatar in the 3D view. A body preset is applied again; from a hand
   // close-up or a free camera, frames from the current direction (the camera is then free).
   void frame_all(const Scene& scene);
@@ -61,6 +67,7 @@ class CameraRig {
     glm::vec3 target{0.0f};
     float yaw = 0.0f, pitch = 0.0f, distance = 400.0f;
   };
+  void place_preset(CameraPreset preset, const Scene& scene);
   bool aim(const Scene& scene, Aim& out);
   void snap_to(const Aim& a);
   void frame_box_all(const Scene& scene);

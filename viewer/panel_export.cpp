@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <glm/vec2.hpp>
 
+#include "viewer/camera_rig.h"
 #include "viewer/panels.h"
 
 namespace mocap::viewer {
@@ -82,6 +83,7 @@ void ExportDialog::draw(PanelContext& ctx) {
                             : glm::ivec2(static_cast<int>(display.x), static_cast<int>(display.y));
         e.width = clip_size_[0] > 0 ? clip_size_[0] : fallback.x;
         e.height = clip_size_[1] > 0 ? clip_size_[1] : fallback.y;
+        e.orbit = ctx.camera.free_view();
         ctx.requests.export_clip = e;
       }
       ImGui::CloseCurrentPopup();

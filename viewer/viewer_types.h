@@ -34,6 +34,14 @@ std::string panels_to_list(const PanelSet& panels);
 // The viewer's input and view state. The options that set it (--order, --overlay, ...) are
 // rows of mocap-viewer's options table (app/viewer_options.h), which binds them to these
 // members: declared here, once, because viewer/ must not include app/.
+// A free camera asked for on the command line (--orbit), so that a view the user orbited
+// to is reproducible: the angles and distance, and the point the camera turns about
+// (nullopt: the centre the skeleton is framed on).
+struct OrbitView {
+  float yaw_deg = 0.0f, pitch_deg = 0.0f, distance = 400.0f;
+  std::optional<glm::vec3> target;
+};
+
 struct ViewerSettings {
   EulerOrder order = EulerOrder::YXZ;
   NeuronVariant variant = NeuronVariant::AxisNeuron;
@@ -44,6 +52,9 @@ struct ViewerSettings {
   bool overlay_body = true, overlay_hands = true;
   PanelSet panels;
   CameraPreset camera = CameraPreset::Front;
+  // Replaces the preset's angles and distance whenever the scene is framed, until the user
+  // moves the camera or picks a preset (the camera is then free, or the preset's).
+  std::optional<OrbitView> orbit;
   bool follow_hips = false;
   // Front, side, top and the hand close-ups: relative to the actor's facing (from the
   // hips), or fixed in the world (front looks along -Z).
@@ -143,6 +154,7 @@ struct UiRequests {
     int count = 12;       // contact sheet: tiles
     bool panels = false;  // with the panels shown (else the 3D view alone)
     int width = 1280, height = 720;
+    std::optional<OrbitView> orbit;  // the window's camera when free (else its preset)
   };
   std::optional<ClipExport> export_clip;
   bool cancel_export = false;

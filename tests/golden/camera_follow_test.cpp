@@ -266,6 +266,39 @@ TEST_CASE("the status says free once the user orbits, and a preset follows again
   CHECK(rig.mode_name() == "side (world)");
 }
 
+TEST_CASE("--orbit: the camera where it says at every framing, free, until the user moves it") {
+  ViewerSettings s;
+  s.orbit = mocap::viewer::OrbitView{-60.0f, 30.0f, 250.0f, glm::vec3(1.0f, 100.0f, -2.0f)};
+  OffscreenViewer v(s);
+  v.frame();
+  CameraRig& rig = v.view->camera_rig();
+  const auto at_orbit = [&] {
+    const mocap::viewer::OrbitCamera& c = rig.camera();
+    return c.yaw_deg == -60.0f && c.pitch_deg == 30.0f && c.distance == 250.0f &&
+           c.target == glm::vec3(1.0f, 100.0f, -2.0f);
+  };
+  CHECK(at_orbit());
+  CHECK(rig.mode_name() == "free");
+  REQUIRE(rig.free_view().has_value());
+  CHECK(rig.free_view()->yaw_deg == -60.0f);
+  CHECK(rig.free_view()->target == glm::vec3(1.0f, 100.0f, -2.0f));
+  // A new skeleton is framed through --orbit again (a file loaded after the first frame).
+  v.scene.avatars[0].set_skeleton(mocap::make_demo_clip(1.0, 60.0).skeleton);
+  v.frame();
+  CHECK(at_orbit());
+  // Without a target, the camera turns about the framed centre.
+  v.view->settings().orbit->target.reset();
+  v.scene.avatars[0].set_skeleton(mocap::neuron_skeleton({}));
+  v.frame();
+  CHECK(rig.camera().yaw_deg == -60.0f);
+  CHECK(rig.camera().target != glm::vec3(1.0f, 100.0f, -2.0f));
+  // The user's hands on the camera forget it: the next framing is the preset's.
+  rig.orbit(10.0f, 0.0f);
+  CHECK_FALSE(v.view->settings().orbit.has_value());
+  v.view->apply_camera_preset(CameraPreset::Front, v.scene);
+  CHECK_FALSE(rig.free_view().has_value());
+}
+
 TEST_CASE("a new skeleton, and F, frame every joint inside the 3D view of a full screen") {
   ViewerSettings s;
   std::string error;

@@ -67,6 +67,31 @@ TEST_CASE("options table: a bad value is refused and changes nothing") {
   CHECK(o.panels == "bones,timeline");
 }
 
+TEST_CASE("options table: --orbit YAW,PITCH,DISTANCE[,X,Y,Z] reads and writes the same floats") {
+  ViewerOptions o;
+  std::string error;
+  CHECK(app::get_option(o, "orbit") == "");
+  REQUIRE_MESSAGE(app::set_option(o, "orbit", "35,-20.5,300", error), error);
+  REQUIRE(o.view.orbit.has_value());
+  CHECK(o.view.orbit->yaw_deg == 35.0f);
+  CHECK(o.view.orbit->pitch_deg == -20.5f);
+  CHECK(o.view.orbit->distance == 300.0f);
+  CHECK_FALSE(o.view.orbit->target.has_value());
+  CHECK(app::get_option(o, "orbit") == "35,-20.5,300");
+  REQUIRE_MESSAGE(app::set_option(o, "orbit", "-60,30,250.25,0.1,100,-2", error), error);
+  REQUIRE(o.view.orbit->target.has_value());
+  CHECK(o.view.orbit->target->x == 0.1f);
+  CHECK(app::get_option(o, "orbit") == "-60,30,250.25,0.1,100,-2");
+  for (const char* bad : {"35,20", "35,20,0", "35,20,-3", "a,b,c", "1,2,3,4", "1,2,3,4,5",
+                          "1,2,3,4,5,6,7", "1,2,3,", ",1,2,3", "1,2,nan", "1,2,inf", ""}) {
+    CAPTURE(bad);
+    CHECK_FALSE(app::set_option(o, "orbit", bad, error));
+    CHECK(error ==
+          "orbit must be YAW,PITCH,DISTANCE or YAW,PITCH,DISTANCE,X,Y,Z (numbers, DISTANCE > 0)");
+  }
+  CHECK(app::get_option(o, "orbit") == "-60,30,250.25,0.1,100,-2");  // unchanged
+}
+
 TEST_CASE("options table: the command line lands in the same storage") {
   ViewerOptions o;
   CLI::App cli;
