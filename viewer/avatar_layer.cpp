@@ -10,6 +10,7 @@ bool AvatarLayer::init(std::string& error, int msaa_samples) {
   if (!renderer_.init(error, msaa_samples)) return false;
   label_items_.reserve(512);
   placed_rects_.reserve(1024);
+  ring_rects_.reserve(512);
   return true;
 }
 

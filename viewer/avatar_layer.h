@@ -8,6 +8,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,14 @@ class AvatarLayer {
 
   SceneRenderer& renderer() { return renderer_; }
   const SceneRenderer& renderer() const { return renderer_; }
+  // The boxes of the labels the last draw_labels placed (x0, y0, x1, y1, display
+  // coordinates, a pixel of margin around each; name tags not included), for tests that
+  // must know which joints a label covers.
+  std::span<const ImVec4> label_rects() const {
+    return std::span<const ImVec4>(placed_rects_).subspan(first_label_rect_);
+  }
+  // The boxes of the grey rings drawn on joints without a sensor (same coordinates).
+  std::span<const ImVec4> ring_rects() const { return ring_rects_; }
 
  private:
   struct LabelItem {
@@ -54,7 +63,10 @@ class AvatarLayer {
   SceneRenderer renderer_;
   // Label placement, reused every frame.
   std::vector<LabelItem> label_items_;
-  std::vector<ImVec4> placed_rects_;  // x0, y0, x1, y1
+  // x0, y0, x1, y1: the joints' keep-out squares, then the labels.
+  std::vector<ImVec4> placed_rects_;
+  std::size_t first_label_rect_ = 0;  // where the labels begin in placed_rects_
+  std::vector<ImVec4> ring_rects_;    // the no-sensor rings, for ring_rects()
 };
 
 }  // namespace mocap::viewer

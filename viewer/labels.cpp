@@ -133,11 +133,14 @@ void AvatarLayer::place_label(const LabelItem& item, const glm::vec4& v, ImDrawL
 
 void AvatarLayer::draw_labels(const Scene& scene, const ViewerSettings& settings,
                               const glm::mat4& view_proj, const ScreenLayout& layout) {
-  if (settings.overlay == OverlayMode::None) return;
   label_items_.clear();
   placed_rects_.clear();
+  ring_rects_.clear();
+  first_label_rect_ = 0;
+  if (settings.overlay == OverlayMode::None) return;
   const glm::vec4& v = layout.view_rect();
   collect_labels(scene, settings, view_proj, v);
+  first_label_rect_ = placed_rects_.size();  // the keep-out squares end here
   // std::sort with the joint order as tie-break: stable, and unlike std::stable_sort it
   // needs no temporary buffer (nothing allocated per frame).
   std::sort(label_items_.begin(), label_items_.end(), [](const LabelItem& x, const LabelItem& y) {
@@ -150,6 +153,8 @@ void AvatarLayer::draw_labels(const Scene& scene, const ViewerSettings& settings
     if (!item.dim) continue;
     draw->AddCircle(item.anchor, 4.5f, IM_COL32(20, 20, 20, 200), 12, 3.0f);
     draw->AddCircle(item.anchor, 4.5f, IM_COL32(190, 190, 190, 220), 12, 1.2f);
+    ring_rects_.push_back(ImVec4(item.anchor.x - 6.0f, item.anchor.y - 6.0f, item.anchor.x + 6.0f,
+                                 item.anchor.y + 6.0f));
   }
   for (const LabelItem& item : label_items_)
     if (!item.dim) place_label(item, v, draw);

@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ class Viewer {
   const FrameTimings& timings() const { return timings_; }
   const SceneRenderer& renderer() const { return avatars_.renderer(); }
   SceneRenderer& renderer() { return avatars_.renderer(); }
+  // The overlay labels and no-sensor rings of the last frame (AvatarLayer).
+  std::span<const ImVec4> label_rects() const { return avatars_.label_rects(); }
+  std::span<const ImVec4> ring_rects() const { return avatars_.ring_rects(); }
   void apply_camera_preset(CameraPreset preset, const Scene& scene) {
     rig_.apply_preset(preset, scene);
   }

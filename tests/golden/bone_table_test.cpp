@@ -4,6 +4,8 @@
 // the cut-short question as golden images (OSMesa, in process and through the binary).
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -14,6 +16,7 @@
 
 #include "app/playback_source.h"
 #include "generated_takes.h"
+#include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
@@ -158,31 +161,30 @@ TEST_CASE("a generic file's units: inches and metres drawn at their real size") 
 namespace {
 
 struct Screen {
-  std::unique_ptr<viewer::RenderBackend> backend;
-  std::unique_ptr<viewer::Viewer> view;
+  mocap::test::InProcessRender r;  // the viewer, and what its last frame drew
   viewer::Scene scene;
   viewer::ConnectionView connection;
   Screen(int w, int h, const char* panels) {
     std::string error;
-    backend = viewer::make_offscreen_backend(w, h, error);
-    REQUIRE_MESSAGE(backend, error);
+    r.backend = viewer::make_offscreen_backend(w, h, error);
+    REQUIRE_MESSAGE(r.backend, error);
     viewer::ViewerSettings settings;
     settings.deterministic = true;
     REQUIRE(viewer::parse_panels(panels, settings.panels, error));
-    view = std::make_unique<viewer::Viewer>(*backend, settings);
-    REQUIRE_MESSAGE(view->init(error), error);
+    r.view = std::make_unique<viewer::Viewer>(*r.backend, settings);
+    REQUIRE_MESSAGE(r.view->init(error), error);
     scene.avatars.emplace_back();
     scene.avatars.back().set_skeleton(neuron_skeleton({}));
   }
+  viewer::Viewer& view() { return *r.view; }
   // Three frames (ImGui settles on the second), the last one checked against its baseline.
   void golden(const std::string& name) {
-    for (int i = 0; i < 3; ++i) view->frame(scene, connection, 1.0f / 60.0f);
-    std::vector<unsigned char> rgba;
-    glm::ivec2 size;
-    view->read_pixels(rgba, size);
+    for (int i = 0; i < 3; ++i) r.view->frame(scene, connection, 1.0f / 60.0f);
+    mocap::test::capture_frame(r);
     const fs::path png = output_dir() / (name + ".png");
     std::string error;
-    REQUIRE_MESSAGE(viewer::write_png(png, rgba, size, error), error);
+    REQUIRE_MESSAGE(viewer::write_png(png, r.image.rgba, {r.image.width, r.image.height}, error),
+                    error);
     mocap::test::check_golden(name, png);
   }
 };
@@ -199,16 +201,49 @@ TEST_CASE("the Open dialog: a folder's subfolders then its .bvh files, the path 
   for (const char* name : {"boxing.bvh", "wave-right-hand.bvh", "notes.txt", "T-pose.BVH"})
     std::ofstream(folder / name) << "HIERARCHY\n";
   Screen s(800, 500, "status,menu");
-  s.view->open_file_dialog(folder.string());
+  s.view().open_file_dialog(folder.string());
   s.golden("open_dialog");
+  // What the folder holds, listed here: its visible subfolders ("name/"), then its files
+  // ending in .bvh in any case, each group in byte order.
+  std::vector<std::string> dirs, files;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    std::string ext = e.path().extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (name[0] == '.') continue;
+    if (e.is_directory())
+      dirs.push_back(name + "/");
+    else if (ext == ".bvh")
+      files.push_back(name);
+  }
+  std::sort(dirs.begin(), dirs.end());
+  std::sort(files.begin(), files.end());
+  std::vector<std::string> want = dirs;
+  want.insert(want.end(), files.begin(), files.end());
+  REQUIRE(want.size() == 5);
+  // The dialog as drawn: the folder line (the "up" button after it, its "p" cut at the
+  // button's edge), then the list, then the Cancel line.
+  const std::vector<std::string> lines = s.r.lines_in("Open a BVH file");
+  const auto in = std::find(lines.begin(), lines.end(), "in " + folder.string() + " u?");
+  REQUIRE_MESSAGE(in != lines.end(), "the folder line is not drawn");
+  const auto cancel = std::find_if(lines.begin(), lines.end(),
+                                   [](const std::string& l) { return l.rfind("Cancel", 0) == 0; });
+  REQUIRE(cancel > in);
+  CHECK(std::vector<std::string>(in + 1, cancel) == want);
 }
 
 TEST_CASE("a file cut short asks whether to open its readable frames") {
   Screen s(800, 500, "status,menu");
-  s.scene.file.cut_short =
-      "/takes/session-3.bvh: dropped a partial last line 1041 (147 of 354 values)\n"
-      "/takes/session-3.bvh: the file ends after 1033 of 1034 declared frames\n";
+  const std::string lost =
+      "/takes/session-3.bvh: dropped a partial last line 1041 (147 of 354 values)";
+  const std::string ends = "/takes/session-3.bvh: the file ends after 1033 of 1034 declared frames";
+  s.scene.file.cut_short = lost + "\n" + ends + "\n";
   s.scene.file.cut_short_frames = 1033;
   s.scene.file.cut_short_serial = 1;
   s.golden("cut_short_question");
+  // The question as drawn: the reader's two lines, and the frame count on the button.
+  const std::vector<std::string> lines = s.r.lines_in("File cut short");
+  mocap::test::check_shows(lines, lost);
+  mocap::test::check_shows(lines, ends);
+  mocap::test::check_shows(lines, "Open the 1033 readable frames");
 }

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +25,21 @@
 
 namespace mocap::test {
 
+// One glyph ImGui drew: its pen position on the baseline and its character ('?' where the
+// clip rectangle cuts it); at_edge: the next glyph would not fit before the clip edge.
+struct DrawnGlyph {
+  float x, y;
+  char c;
+  bool at_edge;
+};
+
+// An ImGui window shown in the last frame: its name ("Bones", "##status") and rectangle.
+struct ShownWindow {
+  std::string name;
+  ImRect rect;
+  bool background = true;  // false: a window without background (drawn over the 3D view)
+};
+
 // A viewer rendering in this process: its image, and its camera for projections.
 struct InProcessRender {
   std::unique_ptr<viewer::RenderBackend> backend;
@@ -31,23 +47,37 @@ struct InProcessRender {
   Image image;
   std::vector<std::string> text_lines;  // the UI's text, one entry per line of glyphs
   std::vector<ImRect> windows;          // the panels drawn over the 3D view
+  std::vector<ShownWindow> shown;       // every window shown, with its name
+  std::vector<DrawnGlyph> glyphs;       // every glyph drawn
+  std::vector<ImVec4> labels;           // the overlay labels' boxes (x0, y0, x1, y1)
+  std::vector<ImVec4> rings;            // the no-sensor rings' boxes (a ring 3 to 6 px out)
+  // The text lines drawn inside the window named `name` (none if it is not shown).
+  std::vector<std::string> lines_in(const std::string& name) const;
 };
+
+// The ImGui windows shown in the last frame (panels, status line, dialogs).
+inline std::vector<ShownWindow> shown_window_list() {
+  std::vector<ShownWindow> list;
+  for (ImGuiWindow* w : GImGui->Windows)
+    if (w->Active && !w->Hidden)
+      list.push_back({w->Name, w->Rect(), !(w->Flags & ImGuiWindowFlags_NoBackground)});
+  return list;
+}
 
 // The rectangles of the ImGui windows shown in the last frame (panels, status line).
 inline std::vector<ImRect> shown_windows() {
   std::vector<ImRect> rects;
-  for (ImGuiWindow* w : GImGui->Windows)
-    if (w->Active && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoBackground))
-      rects.push_back(w->Rect());
+  for (const ShownWindow& w : shown_window_list())
+    if (w.background) rects.push_back(w.rect);
   return rects;
 }
 
-// ImGui's last draw data as text: every glyph quad mapped back to its character through
-// the font atlas, grouped into lines by position, a gap of more than one cell a space.
-inline std::vector<std::string> drawn_text_lines() {
+// ImGui's last draw data as glyphs: every glyph quad mapped back to its character through
+// the font atlas.
+inline std::vector<DrawnGlyph> drawn_glyphs() {
   ImDrawData* data = ImGui::GetDrawData();
-  std::vector<std::string> lines;
-  if (!data) return lines;
+  std::vector<DrawnGlyph> glyphs;
+  if (!data) return glyphs;
   ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
   // (U0, V0) of every visible ASCII glyph, sorted for lookup (a vector: the golden tests
   // replace operator new, and GCC then warns on a std::map's nodes). A quad's top-left
@@ -63,12 +93,6 @@ inline std::vector<std::string> drawn_text_lines() {
       glyph_at_uv.push_back({{g.U0, g.V0}, static_cast<char>(g.Codepoint), g.X0, g.Y0, g.U1, g.V1});
   std::sort(glyph_at_uv.begin(), glyph_at_uv.end(),
             [](const Known& a, const Known& b) { return a.uv < b.uv; });
-  struct Placed {
-    float x, y;
-    char c;
-    bool at_edge;  // the next glyph would not fit before the clip rectangle's right edge
-  };
-  std::vector<Placed> glyphs;
   for (int l = 0; l < data->CmdListsCount; ++l) {
     const ImDrawList* list = data->CmdLists[l];
     for (const ImDrawCmd& cmd : list->CmdBuffer) {
@@ -81,27 +105,44 @@ inline std::vector<std::string> drawn_text_lines() {
         const std::pair<float, float> uv{tl.uv.x, tl.uv.y};
         const auto it = std::lower_bound(glyph_at_uv.begin(), glyph_at_uv.end(), uv,
                                          [](const Known& e, const auto& k) { return e.uv < k; });
-        if (it == glyph_at_uv.end() || it->uv != uv || br.uv.x != it->u1 || br.uv.y != it->v1)
+        // ImGui cuts a glyph at a clip rectangle's right or bottom edge on the CPU: its quad
+        // and texture corner there move (the top-left corner stays).
+        if (it == glyph_at_uv.end() || it->uv != uv || (br.uv.x != it->u1 && br.uv.y != it->v1))
           continue;
         i += 5;
         // A glyph the clip rectangle cuts is unreadable: '?'. So is the end of a word at the
         // clip edge (ImGui drops the glyphs beyond it): '?' after it. A cut cell then reads
         // as no number.
         const ImVec4& c = cmd.ClipRect;
-        const bool cut = tl.pos.x < c.x || tl.pos.y < c.y || br.pos.x > c.z || br.pos.y > c.w;
+        const bool cut = tl.pos.x < c.x || tl.pos.y < c.y || br.pos.x > c.z || br.pos.y > c.w ||
+                         br.uv.x != it->u1 || br.uv.y != it->v1;
         const float advance = font->FallbackAdvanceX > 0 ? font->FallbackAdvanceX : 7.0f;
         glyphs.push_back({tl.pos.x - it->x0, tl.pos.y - it->y0, cut ? '?' : it->c,
                           tl.pos.x - it->x0 + advance > c.z});
       }
     }
   }
-  std::sort(glyphs.begin(), glyphs.end(), [](const Placed& a, const Placed& b) {
+  return glyphs;
+}
+
+// Glyphs as text: grouped into lines by position, a gap of more than one cell a space; only
+// the glyphs whose pen position is inside `within` when given.
+inline std::vector<std::string> text_lines_of(std::vector<DrawnGlyph> glyphs,
+                                              const ImRect* within = nullptr) {
+  if (within)
+    glyphs.erase(
+        std::remove_if(glyphs.begin(), glyphs.end(),
+                       [&](const DrawnGlyph& g) { return !within->Contains(ImVec2(g.x, g.y)); }),
+        glyphs.end());
+  std::sort(glyphs.begin(), glyphs.end(), [](const DrawnGlyph& a, const DrawnGlyph& b) {
     return std::lround(a.y) != std::lround(b.y) ? a.y < b.y : a.x < b.x;
   });
+  ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
   const float cell = font->FallbackAdvanceX > 0 ? font->FallbackAdvanceX : 7.0f;
+  std::vector<std::string> lines;
   long row_y = -1;
   float last_x = 0;
-  for (const Placed& g : glyphs) {
+  for (const DrawnGlyph& g : glyphs) {
     if (lines.empty() || std::lround(g.y) > row_y + 2) {
       lines.emplace_back();
       row_y = std::lround(g.y);
@@ -113,6 +154,44 @@ inline std::vector<std::string> drawn_text_lines() {
     last_x = g.x;
   }
   return lines;
+}
+
+// ImGui's last draw data as text lines (drawn_glyphs, text_lines_of).
+inline std::vector<std::string> drawn_text_lines() {
+  return text_lines_of(drawn_glyphs());
+}
+
+inline std::vector<std::string> InProcessRender::lines_in(const std::string& name) const {
+  for (const ShownWindow& w : shown)
+    if (w.name == name) return text_lines_of(glyphs, &w.rect);
+  return {};
+}
+
+// What the last frame of `r.view` drew: its pixels, glyphs, text lines, windows and labels.
+inline void capture_frame(InProcessRender& r) {
+  r.glyphs = drawn_glyphs();
+  r.text_lines = text_lines_of(r.glyphs);
+  r.shown = shown_window_list();
+  r.windows = shown_windows();
+  const auto labels = r.view->label_rects(), rings = r.view->ring_rects();
+  r.labels.assign(labels.begin(), labels.end());
+  r.rings.assign(rings.begin(), rings.end());
+  glm::ivec2 size;
+  r.view->read_pixels(r.image.rgba, size);
+  r.image.width = size.x;
+  r.image.height = size.y;
+}
+
+// Whether `twin` (rendered in this process) shows what `shot` (the binary's image) shows,
+// by the golden tolerance: the same camera, panels and text (a changed digit is dense in
+// one 16 x 16 tile and fails GoldenTolerance::max_per_tile).
+inline void check_twin_agrees(const Image& shot, const InProcessRender& twin) {
+  const GoldenTolerance tolerance;
+  const CompareResult r = compare_images(shot, twin.image, tolerance.channel);
+  CHECK_MESSAGE(passes(r, tolerance), "the in-process twin renders another image than the binary: "
+                                          << r.differing << " pixels differ, " << r.worst_tile
+                                          << " in the tile at (" << r.worst_tile_x << ", "
+                                          << r.worst_tile_y << ")");
 }
 
 // Renders `scene` with `settings` (deterministic) at w x h: three frames, as the app does.
@@ -127,12 +206,7 @@ inline InProcessRender render_in_process(viewer::Scene& scene, viewer::ViewerSet
   r.view = std::make_unique<viewer::Viewer>(*r.backend, settings);
   REQUIRE_MESSAGE(r.view->init(error), error);
   for (int i = 0; i < 3; ++i) r.view->frame(scene, connection, 1.0f / 60.0f);
-  r.text_lines = drawn_text_lines();
-  r.windows = shown_windows();
-  glm::ivec2 size;
-  r.view->read_pixels(r.image.rgba, size);
-  r.image.width = size.x;
-  r.image.height = size.y;
+  capture_frame(r);
   return r;
 }
 
@@ -169,11 +243,13 @@ inline glm::vec3 joint_colour(const viewer::Scene& scene, std::size_t a, std::si
 // Every joint inside the image and not under a panel lands on (within `radius` px of) a
 // pixel of its colour in `img`, projected through `twin`'s camera (the same scene and
 // settings rendered in process). Joints hidden behind others are listed: at most
-// `allowed_hidden` of them pass.
+// `allowed_hidden` of them pass. A joint not on its colour with an overlay label or a
+// no-sensor ring over it, or the trail's end on it, is excused and counted: more joints must
+// be found on their colour than are excused.
 inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene& scene,
                                 const Image& img, std::size_t allowed_hidden = 0, int radius = 2) {
   const viewer::Viewer& view = *twin.view;
-  std::size_t checked = 0;
+  std::size_t checked = 0, under_label = 0;
   std::string missing;
   std::size_t missed = 0;
   for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
@@ -185,7 +261,23 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
       if (std::any_of(twin.windows.begin(), twin.windows.end(),
                       [&](const ImRect& w) { return w.Contains(ImVec2(p.x, p.y)); }))
         continue;  // under a panel
-      ++checked;
+      // A label's box (with its margin of a pixel) or a no-sensor ring (3 to 6 px from its
+      // joint, within a pixel and a half) over the joint's own pixel: the label may hide it.
+      const auto label_over = [&](const ImVec4& l) {
+        return l.x < float(x) && float(x) < l.z && l.y < float(y) && float(y) < l.w;
+      };
+      const auto ring_over = [&](const ImVec4& box) {
+        const float cx = 0.5f * (box.x + box.z) - x, cy = 0.5f * (box.y + box.w) - y;
+        const float outer = 0.5f * (box.z - box.x), inner = outer * 0.5f;
+        const float d = std::sqrt(cx * cx + cy * cy);
+        return d <= outer + 1.5f && d >= inner - 1.5f;
+      };
+      // The trail ends at its joint, drawn over it (transparent: a blend of the two colours).
+      const bool trail_end = scene.trail.avatar == static_cast<int>(a) &&
+                             scene.trail.joint == static_cast<int>(j) &&
+                             scene.trail.trail.size() > 1;
+      const bool under = std::any_of(twin.labels.begin(), twin.labels.end(), label_over) ||
+                         std::any_of(twin.rings.begin(), twin.rings.end(), ring_over) || trail_end;
       // Its sphere, or where the sphere is smaller than the bones meeting there (finger tips,
       // far away) the bone it owns or the parent's bone that ends in it: all of them this
       // joint's or its parent's colour, none another joint's.
@@ -198,7 +290,11 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
         for (int dx = -radius; dx <= radius && !found; ++dx)
           for (const glm::vec3& want : wants)
             found = found || has_colour_of(img.at(x + dx, y + dy), want);
-      if (!found) {
+      if (found) {
+        ++checked;
+      } else if (under) {
+        ++under_label;  // hidden by a label or the trail: excused, counted
+      } else {
         ++missed;
         const unsigned char* c = img.at(x, y);
         missing += "avatar " + std::to_string(a) + " " + av.skeleton.joints[j].name + " at (" +
@@ -208,38 +304,84 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
       }
     }
   }
+  MESSAGE("joint colours: " << checked << " joints on their colour, " << under_label
+                            << " under a label or the trail excused, " << missed
+                            << " not on their colour");
   INFO("joints not on their colour: " << missing);
   CHECK(checked > 0);
+  CHECK(checked > under_label);
   CHECK(missed <= allowed_hidden);
 }
 
-// The value words of the bone-table line of `joint`: the words after its name, short name,
-// sensor and (live) health, "-" (a channel it lacks) left out, up to the first that is no
-// number; as many as the table's width shows. nullopt: no such line drawn.
-inline std::optional<std::vector<std::string>> table_values(const std::vector<std::string>& lines,
-                                                            const std::string& joint) {
+// A row of the bone table as drawn: its row number (the joint's index in the file) and the
+// words after it.
+struct TableRow {
+  std::size_t index = 0;
+  std::vector<std::string> words;
+};
+
+// The rows among `lines` (the Bones window's text): lines whose first word is a number.
+// The header and a row cut at the panel's top or bottom edge ('?' in its first two words)
+// are not rows.
+inline std::vector<TableRow> table_rows(const std::vector<std::string>& lines) {
+  std::vector<TableRow> rows;
   for (const std::string& line : lines) {
     std::vector<std::string> words;
     for (std::size_t at = 0; at < line.size();) {
       const std::size_t end = std::min(line.find(' ', at), line.size());
-      words.push_back(line.substr(at, end - at));
+      if (end > at) words.push_back(line.substr(at, end - at));
       at = end + 1;
     }
-    const auto name = std::find(words.begin(), words.end(), joint);
-    if (name == words.end() || name == words.begin() || words.end() - name < 3) continue;
-    auto w = name + 3;  // past the short name and the sensor
-    if (w != words.end() && (*w == "ok" || *w == "JUMP" || *w == "FROZEN")) ++w;
-    std::vector<std::string> values;
-    for (; w != words.end(); ++w) {
-      if (*w == "-") continue;
-      float v = 0;
-      const auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), v);
-      if (ec != std::errc() || end != w->data() + w->size()) break;
-      values.push_back(*w);
-    }
-    return values;
+    if (words.size() < 2) continue;
+    TableRow row;
+    const std::string& first = words[0];
+    const auto [end, ec] = std::from_chars(first.data(), first.data() + first.size(), row.index);
+    if (ec != std::errc() || end != first.data() + first.size()) continue;
+    row.words.assign(words.begin() + 1, words.end());
+    if (words[1].find('?') != std::string::npos) continue;  // cut at the bottom edge
+    rows.push_back(std::move(row));
   }
-  return std::nullopt;
+  return rows;
+}
+
+// The table's name column shows `name`: whole, or elided in the middle ("mixa...Hips": its
+// first and last characters around "...").
+inline bool shows_name(const std::string& shown, const std::string& name) {
+  const std::size_t dots = shown.find("...");
+  if (dots == std::string::npos) return shown == name;
+  const std::string head = shown.substr(0, dots), tail = shown.substr(dots + 3);
+  return !head.empty() && !tail.empty() && head.size() + tail.size() < name.size() &&
+         name.compare(0, head.size(), head) == 0 &&
+         name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+// The bone table's two row layouts: a Neuron skeleton's (#, ID, name, short name, sensor,
+// live health, values) and a generic file's (#, name, values).
+enum class TableLayout { Neuron, Generic };
+
+// The value words of a row: after the name (and, Neuron, the short name, the sensor and
+// live health), "-" (a channel it lacks) left out, up to the first that is no number.
+inline std::vector<std::string> row_values(const TableRow& row, TableLayout layout) {
+  std::size_t w = layout == TableLayout::Neuron ? 4 : 1;  // past ID, name, short, sensor
+  if (layout == TableLayout::Neuron && w < row.words.size() &&
+      (row.words[w] == "ok" || row.words[w] == "JUMP" || row.words[w] == "FROZEN"))
+    ++w;
+  std::vector<std::string> values;
+  for (; w < row.words.size(); ++w) {
+    const std::string& word = row.words[w];
+    if (word == "-") continue;
+    float v = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (ec != std::errc() || end != word.data() + word.size()) break;
+    values.push_back(word);
+  }
+  return values;
+}
+
+// The name a row shows (the word after the row number, or after the ID for a Neuron table).
+inline const std::string* row_name(const TableRow& row, TableLayout layout) {
+  const std::size_t at = layout == TableLayout::Neuron ? 1 : 0;
+  return at < row.words.size() ? &row.words[at] : nullptr;
 }
 
 // `v` as the table writes it: fixed point at `decimals` (viewer/number_format.h).
@@ -248,50 +390,114 @@ inline std::string fixed_text(float v, int decimals) {
   return std::string(viewer::format_fixed(v, decimals, buf));
 }
 
-// The bone table (as drawn) holds, for every joint row it shows, the file's values of
-// `frame` (strtof of the file's text) in the table's fixed-point format: rotations at
-// `decimals`, positions in centimetres at `decimals` or in metres (x 0.01, as the table
-// scales them) at `decimals` + 2 (the same step); rotation channels in the file's order,
-// then X/Y/Z position. A row may be cut at the panel's edge: every value shown must match,
-// the last one shown at least as a prefix (its end may be clipped), and at least the first
-// rotation must show. At least `min_rows` rows must be found, `must_show` among them.
-inline void check_table_matches_file(const std::vector<std::string>& lines, const BvhText& file,
-                                     std::size_t frame, bool metres, std::size_t min_rows,
-                                     const std::string& must_show, int decimals = 2) {
-  REQUIRE(frame < file.rows.size());
-  std::size_t first = 0, rows_found = 0;
-  bool shown = false;
-  for (std::size_t j = 0; j < file.joints.size(); ++j) {
-    const auto& names = file.channel_names[j];
-    std::vector<std::string> want;
-    std::string pos[3];
-    bool any_pos = false;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      const float v = file.rows[frame][first + k];
-      if (names[k].find("rotation") != std::string::npos) {
-        want.push_back(fixed_text(v, decimals));
-      } else {
-        pos[names[k][0] - 'X'] =
-            metres ? fixed_text(v * (1.0f / 100.0f), decimals + 2) : fixed_text(v, decimals);
-        any_pos = true;
-      }
+// The file's values of `frame` for joint `j` as the table writes them (strtof of the file's
+// text, viewer/number_format.h): rotations at `decimals` in the file's channel order, then
+// X/Y/Z position in centimetres at `decimals` or in metres (x 0.01, as the table scales
+// them) at `decimals` + 2 (the same step).
+inline std::vector<std::string> table_values_of(const BvhText& file, std::size_t frame,
+                                                std::size_t j, bool metres, int decimals) {
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < j; ++k) first += file.channel_names[k].size();
+  const auto& names = file.channel_names[j];
+  std::vector<std::string> want;
+  std::string pos[3];
+  bool any_pos = false;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const float v = file.rows[frame][first + k];
+    if (names[k].find("rotation") != std::string::npos) {
+      want.push_back(fixed_text(v, decimals));
+    } else {
+      pos[names[k][0] - 'X'] =
+          metres ? fixed_text(v * (1.0f / 100.0f), decimals + 2) : fixed_text(v, decimals);
+      any_pos = true;
     }
-    first += names.size();
-    if (any_pos) want.insert(want.end(), pos, pos + 3);
-    const auto got = table_values(lines, file.joints[j]);
-    if (!got) continue;
-    ++rows_found;
-    shown |= file.joints[j] == must_show;
-    INFO("joint " << file.joints[j]);
-    REQUIRE(!got->empty());
-    REQUIRE(got->size() <= want.size());
-    for (std::size_t k = 0; k + 1 < got->size(); ++k) CHECK((*got)[k] == want[k]);
-    const std::string& last = got->back();
-    CHECK_MESSAGE(want[got->size() - 1].rfind(last, 0) == 0,
-                  "shown " << last << ", the file says " << want[got->size() - 1]);
   }
-  CHECK(rows_found >= min_rows);
-  CHECK_MESSAGE(shown, must_show << "'s row is not drawn");
+  if (any_pos) want.insert(want.end(), pos, pos + 3);
+  return want;
+}
+
+// What a bone-table check expects beside the file: the table's layout, its units and
+// precision, how many rows must be drawn (`must_show` among them) and whether the value
+// columns show at all (a narrow panel cuts them off: then only the rows' names are checked).
+struct TableExpect {
+  TableLayout layout = TableLayout::Neuron;
+  bool metres = false;
+  int decimals = 2;
+  std::size_t min_rows = 1;
+  std::string must_show;
+  bool values_shown = true;
+};
+
+// The bone table (as drawn: `lines`, the Bones window's text) holds, for every row it shows,
+// row number j with the file's joint j's name (whole or elided) and the file's values of
+// `frame` (table_values_of). A row may be cut at the panel's right edge: every value shown
+// must match, the last one shown at least as a prefix (its end may be clipped), and, when
+// values show, at least the first rotation.
+inline void check_table_matches_file(const std::vector<std::string>& lines, const BvhText& file,
+                                     std::size_t frame, const TableExpect& expect) {
+  if (expect.values_shown) REQUIRE(frame < file.rows.size());
+  std::size_t rows_found = 0;
+  bool shown = false;
+  for (const TableRow& row : table_rows(lines)) {
+    INFO("table row " << row.index);
+    REQUIRE(row.index < file.joints.size());
+    const std::string& joint = file.joints[row.index];
+    const std::string* name = row_name(row, expect.layout);
+    REQUIRE(name);
+    CHECK_MESSAGE(shows_name(*name, joint),
+                  "row " << row.index << " shows " << *name << ", the file's joint is " << joint);
+    ++rows_found;
+    shown |= joint == expect.must_show;
+    const std::vector<std::string> got = row_values(row, expect.layout);
+    if (!expect.values_shown) {
+      CHECK(got.empty());
+      continue;
+    }
+    const std::vector<std::string> want =
+        table_values_of(file, frame, row.index, expect.metres, expect.decimals);
+    INFO("joint " << joint);
+    REQUIRE(!got.empty());
+    REQUIRE(got.size() <= want.size());
+    for (std::size_t k = 0; k + 1 < got.size(); ++k) CHECK(got[k] == want[k]);
+    const std::string& last = got.back();
+    CHECK_MESSAGE(want[got.size() - 1].rfind(last, 0) == 0,
+                  "shown " << last << ", the file says " << want[got.size() - 1]);
+  }
+  CHECK(rows_found >= expect.min_rows);
+  if (!expect.must_show.empty()) CHECK_MESSAGE(shown, expect.must_show << "'s row is not drawn");
+}
+
+// Whether a drawn line holds `text` as whole words (text_lines_of: a run of spaces reads as
+// one).
+inline bool shows_text(const std::vector<std::string>& lines, const std::string& text) {
+  return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) {
+    return (" " + l + " ").find(" " + text + " ") != std::string::npos;
+  });
+}
+
+inline void check_shows(const std::vector<std::string>& lines, const std::string& text) {
+  std::string all;
+  for (const std::string& l : lines) all += "[" + l + "] ";
+  CHECK_MESSAGE(shows_text(lines, text), "not drawn: \"" << text << "\"; drawn: " << all);
+}
+
+// "%.3f"
+inline std::string three_decimals(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// The timeline strip (as drawn) stands on `frame` of a take of `frames` frames of
+// `frame_time` s, with the in/out range first..last, and the status line says the frame.
+inline void check_timeline(const InProcessRender& r, std::size_t frame, std::size_t frames,
+                           double frame_time, std::size_t first, std::size_t last) {
+  const std::vector<std::string> timeline = r.lines_in("Timeline");
+  const std::string of = "frame " + std::to_string(frame) + " of " + std::to_string(frames);
+  check_shows(timeline, of + " " + three_decimals(double(frame) * frame_time) + " / " +
+                            three_decimals(double(frames) * frame_time) + " s");
+  check_shows(timeline, std::to_string(first) + " in I " + std::to_string(last) + " out");
+  check_shows(r.lines_in("##status"), of);
 }
 
 }  // namespace mocap::test

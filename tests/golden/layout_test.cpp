@@ -1,7 +1,9 @@
 // The docked layout: at 800x600, 1280x720 and 1920x1080 with every panel open the 3D view is
 // the area no panel covers, the skeleton is framed inside it (every joint and end site
 // projected and compared with the rectangle), the real binary prints that rectangle as
-// "view: X Y W H", and at 1280x720 the view keeps at least a third of the window.
+// "view: X Y W H", and at 1280x720 the view keeps at least a third of the window; what the
+// image shows (joint colours, the table's rows, the timeline's frame) is checked through an
+// in-process twin of the same command line.
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -11,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/playback_source.h"
+#include "command_line_twin.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
@@ -57,6 +59,7 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     MESSAGE("SKIPPED: " << file.string() << " is not there");
     return;
   }
+  const test::BvhText boxing = test::read_bvh_text(file);
   const struct { int w, h; } sizes[] = {{800, 600}, {1280, 720}, {1920, 1080}};
   for (const auto& size : sizes) {
     const std::string name =
@@ -71,24 +74,24 @@ TEST_CASE("docked layout at three window sizes: every joint inside the 3D view (
     REQUIRE(shot.exit_code == 0);
     test::check_golden(name, png);
 
-    // The same scene in-process: its view rectangle is the one printed, and every joint and
-    // end site projects inside it.
-    std::string error;
-    viewer::ViewerSettings settings;
-    REQUIRE(viewer::parse_panels("all", settings.panels, error));
-    settings.overlay = viewer::OverlayMode::Sensor;
-    viewer::Scene scene;
-    scene.avatars.emplace_back();
-    app::PlaybackSource playback;
-    app::install_clip(scene, playback, read_bvh_file(file, BvhReadOptions{}), file.string());
-    playback.clock().seek_frame(60);
-    playback.update_avatar(scene.avatars[0]);
-    playback.describe(scene);
-    scene.selected_avatar = 0;
-    scene.selected_joint = scene.avatars[0].skeleton.find("RightForeArm");
-    // (No joint-colour check here yet: the sensor labels cover finger joints at these sizes,
-    // and the check does not know the labels' rectangles.)
-    const auto twin = test::render_in_process(scene, settings, size.w, size.h);
+    // The same command line in-process (checked to render the same image): its view
+    // rectangle is the one printed, and every joint and end site projects inside it; every
+    // joint not under a label is on its colour; the bone table's rows are the file's joints,
+    // at 1920 px with the file's values of frame 60 (narrower, the value columns are beyond
+    // the panel's edge), and the timeline and
+    // status line stand on frame 60 of the file's 176, the range the whole take.
+    const test::Image img = test::load_png(png);
+    auto t = test::twin_of(img, args);
+    viewer::Scene& scene = t.scene();
+    const auto& twin = t.render;
+    // (At frame 60 the left little finger's tip is behind the selected right forearm.)
+    test::check_joint_colours(twin, scene, img, 1);
+    test::TableExpect table;
+    table.min_rows = size.h >= 720 ? 8 : 4;
+    table.must_show = "RightForeArm";
+    table.values_shown = size.w >= 1920;
+    test::check_table_matches_file(twin.lines_in("Bones"), boxing, 60, table);
+    test::check_timeline(twin, 60, boxing.frames, boxing.frame_time, 0, boxing.frames - 1);
     const viewer::Viewer& view = *twin.view;
     const glm::vec4 r = view.view_rect();
     CHECK(r == shot.view);

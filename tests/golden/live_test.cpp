@@ -164,10 +164,14 @@ TEST_CASE("a jumping sensor is red in the 3D view and its row in the bone table 
   file.rows[79][rotation_value(jumping, 1)] += 90.0f;
   settings.panels.settings = false;
   const auto cm = mocap::test::render_in_process(scene, settings, 1920, 1080);
-  mocap::test::check_table_matches_file(cm.text_lines, file, 79, false, 20, "RightForeArm");
+  mocap::test::TableExpect expect;
+  expect.min_rows = 20;
+  expect.must_show = "RightForeArm";
+  mocap::test::check_table_matches_file(cm.lines_in("Bones"), file, 79, expect);
   settings.units = viewer::Units::Metres;
   const auto m = mocap::test::render_in_process(scene, settings, 1920, 1080);
-  mocap::test::check_table_matches_file(m.text_lines, file, 79, true, 20, "RightForeArm");
+  expect.metres = true;
+  mocap::test::check_table_matches_file(m.lines_in("Bones"), file, 79, expect);
 }
 
 TEST_CASE("connect, disconnect and reconnect through the panel's requests") {

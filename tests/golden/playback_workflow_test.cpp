@@ -15,6 +15,7 @@
 
 #include "app/playback_source.h"
 #include "app/settings.h"
+#include "command_line_twin.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
@@ -556,13 +557,21 @@ TEST_CASE("command line: playback options are checked") {
 }
 
 namespace {
-void golden(const std::string& name, const std::string& args) {
+// The golden `name`, and its in-process twin (checked to render the same image) for what the
+// image means: every joint on its colour, the timeline on `frame` with the range first..last.
+void golden(const std::string& name, const std::string& args, const fs::path& file,
+            std::size_t frame, std::size_t first, std::size_t last) {
   const auto png = output_dir() / (name + ".png");
   fs::remove(png);
   const int code = run_viewer("--headless --screenshot '" + png.string() + "' " + args, name);
   INFO("mocap-viewer said: " << read_text(output_dir() / (name + ".log")));
   REQUIRE(code == 0);
   mocap::test::check_golden(name, png);
+  const mocap::test::Image img = mocap::test::load_png(png);
+  auto twin = mocap::test::twin_of(img, args);
+  mocap::test::check_joint_colours(twin.render, twin.scene(), img);
+  const mocap::test::BvhText text = mocap::test::read_bvh_text(file);
+  mocap::test::check_timeline(twin.render, frame, text.frames, text.frame_time, first, last);
 }
 }  // namespace
 
@@ -570,15 +579,18 @@ TEST_CASE("golden: demo clip with the timeline, curves and a trail") {
   golden("demo_timeline_curves",
          "--size 960x540 --panels timeline,curves,status,menu --select RightForeArm --frame 200 "
          "--range 60:420 --trail RightHand --trail-seconds 1.5 '" +
-             demo_path().string() + "'");
+             demo_path().string() + "'",
+         demo_path(), 200, 60, 420);
 }
 
 TEST_CASE("golden: shared boxing clip with the timeline and curves") {
   if (!mocap::test::have_shared_data()) return;
+  const fs::path boxing = mocap::test::shared_data_dir() / "bvh" / "pn-354-boxing-176f.bvh";
   golden("boxing_timeline_curves",
          "--size 960x540 --panels timeline,curves,status --select RightForeArm --frame 90 "
          "--trail RightHand '" +
-             (mocap::test::shared_data_dir() / "bvh" / "pn-354-boxing-176f.bvh").string() + "'");
+             boxing.string() + "'",
+         boxing, 90, 0, 175);
 }
 
 TEST_CASE("window session: settings.ini read at start, the command line wins, saved on exit") {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "command_line_twin.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/model/neuron_skeleton.h"
@@ -51,6 +52,25 @@ Image golden(const std::string& name, const std::string& args) {
   REQUIRE(r.exit_code == 0);
   mocap::test::check_golden(name, png);
   return mocap::test::load_png(png);
+}
+
+// The golden `name` and what it means: the binary's image, its in-process twin (checked to
+// agree with it) and every joint on its colour in the binary's image (`hidden` of them may be
+// behind other bones).
+mocap::test::CommandLineTwin golden_with_twin(const std::string& name, const std::string& args,
+                                              std::size_t hidden = 0) {
+  const Image img = golden(name, args);
+  REQUIRE(!img.empty());
+  mocap::test::CommandLineTwin twin = mocap::test::twin_of(img, args);
+  mocap::test::check_joint_colours(twin.render, twin.scene(), img, hidden);
+  return twin;
+}
+
+// The joint names of `scene`'s avatar 0 as a file's (the T-pose has no file).
+mocap::test::BvhText names_only(const viewer::Scene& scene) {
+  mocap::test::BvhText t;
+  for (const auto& j : scene.avatars[0].skeleton.joints) t.joints.push_back(j.name);
+  return t;
 }
 
 std::string shared_file(const char* name) {
@@ -147,8 +167,20 @@ TEST_CASE("left-hand close-up with sensor IDs") {
 }
 
 TEST_CASE("T-pose with every panel open") {
-  golden("tpose_all_panels",
-         "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
+  auto twin = golden_with_twin(
+      "tpose_all_panels", "--size 1280x720 --panels all --overlay sensor --select LeftHandIndex2");
+  // The bone table's rows are the skeleton's joints in order (its value columns are beyond
+  // the panel's edge), the selected one among them; the status line says the selection.
+  mocap::test::TableExpect table;
+  table.min_rows = 8;
+  table.must_show = "LeftHandIndex2";
+  table.values_shown = false;
+  mocap::test::check_table_matches_file(twin.render.lines_in("Bones"), names_only(twin.scene()), 0,
+                                        table);
+  const auto status = twin.render.lines_in("##status");
+  mocap::test::check_shows(status, "labels sensor ID");
+  mocap::test::check_shows(status, "59 joints");
+  mocap::test::check_shows(status, "selected LeftHandIndex2");
 }
 
 TEST_CASE("screenshots are deterministic: the same command gives the same bytes") {
@@ -225,34 +257,66 @@ TEST_CASE("the GLFW window path (under Xvfb) renders the same image as OSMesa") 
 // reports one skip here.
 TEST_CASE("real recordings (../shared/data): boxing and generic goldens, a window playing a clip") {
   if (!mocap::test::have_shared_data()) return;
+  const auto boxing =
+      mocap::test::read_bvh_text(shared_data_dir() / "bvh" / "pn-354-boxing-176f.bvh");
+  const auto mixamo =
+      mocap::test::read_bvh_text(shared_data_dir() / "bvh" / "generic-mixamo-55j-zyx.bvh");
   SUBCASE("boxing clip, frame 60, with the bone table") {
-    golden("boxing_f60_bones", "--size 800x450 --frame 60 --panels bones --select RightForeArm " +
-                                   shared_file("pn-354-boxing-176f.bvh"));
+    // (The left little finger's tip is behind the selected right forearm, guarding the face.)
+    auto twin = golden_with_twin("boxing_f60_bones",
+                                 "--size 800x450 --frame 60 --panels bones --select RightForeArm " +
+                                     shared_file("pn-354-boxing-176f.bvh"),
+                                 1);
+    // At 800 px the table shows #, ID, name, short name and sensor; its values are beyond
+    // the panel's edge: the rows are the file's joints, RightForeArm among them.
+    mocap::test::TableExpect table;
+    table.min_rows = 20;
+    table.must_show = "RightForeArm";
+    table.values_shown = false;
+    mocap::test::check_table_matches_file(twin.render.lines_in("Bones"), boxing, 60, table);
   }
 
   SUBCASE("boxing clip, frame 60, right-hand close-up with bone IDs") {
-    golden("boxing_f60_right_hand",
-           "--size 640x360 --frame 60 --camera right-hand --overlay id --overlay-parts hands " +
-               shared_file("pn-354-boxing-176f.bvh"));
+    // (The spine's joint is behind the right arm in this close-up.)
+    golden_with_twin("boxing_f60_right_hand",
+                     "--size 640x360 --frame 60 --camera right-hand --overlay id --overlay-parts "
+                     "hands " +
+                         shared_file("pn-354-boxing-176f.bvh"),
+                     1);
   }
 
   SUBCASE("generic (non-Neuron) mixamo file with joint names") {
-    const Image img = golden("generic_mixamo_names", "--size 640x360 --overlay name " +
-                                                         shared_file("generic-mixamo-55j-zyx.bvh"));
+    const std::string args =
+        "--size 640x360 --overlay name " + shared_file("generic-mixamo-55j-zyx.bvh");
+    const Image img = golden("generic_mixamo_names", args);
     REQUIRE(!img.empty());
     const SideCounts c = count_sides(img);
     // Left/Right from the joint names ("mixamorig:LeftArm"): both sides coloured, left on the
     // right.
     CHECK(c.left_in_right_half > c.left_in_left_half);
     CHECK(c.right_in_left_half > c.right_in_right_half);
+    auto twin = mocap::test::twin_of(img, args);
+    mocap::test::check_joint_colours(twin.render, twin.scene(), img);
   }
 
   SUBCASE("bone table of a generic file: full names, no sensor column, fixed point") {
-    golden("generic_bones_table", "--size 1280x720 --panels bones,settings --frame 30 " +
-                                      shared_file("generic-mixamo-55j-zyx.bvh"));
+    // A generic file's row: #, the name (elided in the middle when long), the rotations in
+    // the file's order: the file's values of frame 30.
+    mocap::test::TableExpect table;
+    table.layout = mocap::test::TableLayout::Generic;
+    table.min_rows = 30;
+    table.must_show = "mixamorig:Hips";
+    auto wide = golden_with_twin("generic_bones_table",
+                                 "--size 1280x720 --panels bones,settings "
+                                 "--frame 30 " +
+                                     shared_file("generic-mixamo-55j-zyx.bvh"));
+    mocap::test::check_table_matches_file(wide.render.lines_in("Bones"), mixamo, 30, table);
     // Narrow: the names elided in the middle, both ends kept.
-    golden("generic_bones_narrow",
-           "--size 800x450 --panels bones --frame 30 " + shared_file("generic-mixamo-55j-zyx.bvh"));
+    auto narrow =
+        golden_with_twin("generic_bones_narrow", "--size 800x450 --panels bones --frame 30 " +
+                                                     shared_file("generic-mixamo-55j-zyx.bvh"));
+    table.min_rows = 15;
+    mocap::test::check_table_matches_file(narrow.render.lines_in("Bones"), mixamo, 30, table);
   }
 
   SUBCASE("the window plays a clip and closes after --duration") {
