@@ -9,9 +9,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <thread>
+
+#include <stb/stb_easy_font.h>
 
 #include "image_compare.h"
 #include "test_support.h"
@@ -66,6 +70,34 @@ std::string turning_clip() {
   for (int f = 0; f < 60; ++f)
     out << "0 0 0 0 0 0 0 0 0 0 0 0 " << f * 6 << " 0 0 " << -f * 3 << " 0 0\n";
   return quoted(path);
+}
+
+// Whether the caption strip at (x, y) of `sheet` (up to `width` px wide, `height` high) shows
+// `text` and nothing else: the pixels in the caption colour are exactly the glyphs
+// stb_easy_font makes of `text`, at twice their size, 4 px in from the strip's corner (as the
+// sheet draws a caption that fits).
+bool caption_shows(const mocap::test::Image& sheet, int x, int y, int width, int height,
+                   const std::string& text) {
+  std::vector<char> chars(text.begin(), text.end());
+  chars.push_back('\0');
+  std::vector<char> vertices(64 * 1024);
+  const int quads = stb_easy_font_print(0, 0, chars.data(), nullptr, vertices.data(),
+                                        static_cast<int>(vertices.size()));
+  std::vector<bool> ink(static_cast<std::size_t>(width) * height, false);
+  for (int q = 0; q < quads; ++q) {
+    float v[4][4];
+    std::memcpy(v, vertices.data() + static_cast<std::size_t>(q) * sizeof v, sizeof v);
+    for (int py = 4 + static_cast<int>(v[0][1] * 2); py < 4 + static_cast<int>(v[2][1] * 2); ++py)
+      for (int px = 4 + static_cast<int>(v[0][0] * 2); px < 4 + static_cast<int>(v[2][0] * 2); ++px)
+        if (px < width && py < height) ink[static_cast<std::size_t>(py) * width + px] = true;
+  }
+  for (int py = 0; py < height; ++py)
+    for (int px = 0; px < width; ++px) {
+      const unsigned char* p = sheet.at(x + px, y + py);
+      const bool text_colour = p[0] == 230 && p[1] == 232 && p[2] == 236;
+      if (text_colour != ink[static_cast<std::size_t>(py) * width + px]) return false;
+    }
+  return true;
 }
 
 // The headless screenshot of frame `k` with the same view options.
@@ -250,6 +282,22 @@ TEST_CASE("--contact-sheet: evenly spaced frames with numbers and times (golden)
   for (int y = 0; y < 136; ++y)
     std::copy_n(sheet.at(4, 4 + y), 240 * 4, tile.begin() + y * 240 * 4);
   CHECK(mocap::test::frame_difference(tile, shot, 0).far_fraction == 0.0);
+  // What the sheet means: --count 6 of 240x136 tiles in ceil(sqrt(6)) = 3 columns and 2 rows
+  // (4 px gaps, a 22 px caption under each tile), and each tile's caption names its frame:
+  // 6 frames spread evenly over the clip's 480 (0 .. 479, rounded), at 60 frames/s.
+  REQUIRE(sheet.width == 4 + 3 * (240 + 4));
+  REQUIRE(sheet.height == 4 + 2 * (136 + 22 + 4));
+  for (int k = 0; k < 6; ++k) {
+    const long frame = std::lround(k * 479.0 / 5.0);
+    char caption[64];
+    std::snprintf(caption, sizeof caption, "frame %ld  %.3f s", frame, frame / 60.0);
+    const int x = 4 + (k % 3) * (240 + 4), y = 4 + (k / 3) * (136 + 22 + 4) + 136;
+    CAPTURE(caption);
+    CHECK(caption_shows(sheet, x, y, 240, 22, std::string(caption)));
+    // The check tells captions apart: the next frame's caption is not what the tile shows.
+    std::snprintf(caption, sizeof caption, "frame %ld  %.3f s", frame + 1, (frame + 1) / 60.0);
+    CHECK_FALSE(caption_shows(sheet, x, y, 240, 22, std::string(caption)));
+  }
 }
 
 #endif  // MOCAP_VIEWER_EXE
