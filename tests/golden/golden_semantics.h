@@ -51,6 +51,7 @@ struct InProcessRender {
   std::vector<DrawnGlyph> glyphs;       // every glyph drawn
   std::vector<ImVec4> labels;           // the overlay labels' boxes (x0, y0, x1, y1)
   std::vector<ImVec4> rings;            // the no-sensor rings' boxes (a ring 3 to 6 px out)
+  std::vector<ImDrawVert> vertices;     // every vertex ImGui drew (position, colour)
   // The text lines drawn inside the window named `name` (none if it is not shown).
   std::vector<std::string> lines_in(const std::string& name) const;
 };
@@ -176,6 +177,11 @@ inline void capture_frame(InProcessRender& r) {
   const auto labels = r.view->label_rects(), rings = r.view->ring_rects();
   r.labels.assign(labels.begin(), labels.end());
   r.rings.assign(rings.begin(), rings.end());
+  r.vertices.clear();
+  if (const ImDrawData* data = ImGui::GetDrawData())
+    for (int l = 0; l < data->CmdListsCount; ++l)
+      r.vertices.insert(r.vertices.end(), data->CmdLists[l]->VtxBuffer.begin(),
+                        data->CmdLists[l]->VtxBuffer.end());
   glm::ivec2 size;
   r.view->read_pixels(r.image.rgba, size);
   r.image.width = size.x;
@@ -498,6 +504,78 @@ inline void check_timeline(const InProcessRender& r, std::size_t frame, std::siz
                             three_decimals(double(frames) * frame_time) + " s");
   check_shows(timeline, std::to_string(first) + " in I " + std::to_string(last) + " out");
   check_shows(r.lines_in("##status"), of);
+}
+
+// The bounding box of the vertices drawn in `colour` inside `within` (a filled rectangle, a
+// line); nullopt when there are none.
+inline std::optional<ImRect> drawn_box(const InProcessRender& r, ImU32 colour,
+                                       const ImRect& within) {
+  std::optional<ImRect> box;
+  for (const ImDrawVert& v : r.vertices) {
+    if (v.col != colour || !within.Contains(v.pos)) continue;
+    if (!box) box = ImRect(v.pos, v.pos);
+    box->Add(v.pos);
+  }
+  return box;
+}
+
+// The curves strip (as drawn) of `joint` over the whole take `file`, standing on `frame`: the
+// playhead (yellow) at the frame's time on the plot's time axis (0 .. the last frame's
+// time), and the first rotation channel's curve (red) a few pixels either side of it at the
+// height the file's values there give, on a value axis from the file's smallest to largest
+// value of the joint's rotation channels, 8 % added at both ends (panel_curves.cpp's scale).
+inline void check_curve_at_frame(const InProcessRender& r, const BvhText& file,
+                                 const std::string& joint, std::size_t frame) {
+  const auto window = std::find_if(r.shown.begin(), r.shown.end(),
+                                   [](const ShownWindow& w) { return w.name == "Curves"; });
+  REQUIRE(window != r.shown.end());
+  const auto plot = drawn_box(r, IM_COL32(20, 22, 26, 255), window->rect);
+  REQUIRE_MESSAGE(plot, "no plot drawn");
+  const auto playhead = drawn_box(r, IM_COL32(255, 220, 60, 255), *plot);
+  REQUIRE_MESSAGE(playhead, "no playhead drawn");
+  // The joint's rotation channels in the file's row.
+  const auto j = std::find(file.joints.begin(), file.joints.end(), joint);
+  REQUIRE(j != file.joints.end());
+  std::size_t first = 0;
+  for (auto k = file.joints.begin(); k != j; ++k)
+    first += file.channel_names[static_cast<std::size_t>(k - file.joints.begin())].size();
+  std::vector<std::size_t> rotations;
+  const auto& names = file.channel_names[static_cast<std::size_t>(j - file.joints.begin())];
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k].find("rotation") != std::string::npos) rotations.push_back(first + k);
+  REQUIRE(!rotations.empty());
+  float lo = 1e30f, hi = -1e30f;
+  for (const auto& row : file.rows)
+    for (std::size_t c : rotations) lo = std::min(lo, row[c]), hi = std::max(hi, row[c]);
+  const float pad = (hi - lo) * 0.08f;
+  lo -= pad;
+  hi += pad;
+  const double t_last = double(file.rows.size() - 1) * file.frame_time;
+  const float w = plot->GetWidth(), h = plot->GetHeight();
+  const auto x_of = [&](double t) { return plot->Min.x + float(t / t_last) * w; };
+  const float x_frame = x_of(double(frame) * file.frame_time);
+  CHECK(std::abs(playhead->GetCenter().x - x_frame) <= 1.0f);
+  for (const int dx : {-4, 4}) {
+    // Pixel column x (its centre at x + 0.5): the file's value there, interpolated.
+    const int x = static_cast<int>(std::floor(x_frame)) + dx;
+    const double f = (x + 0.5 - plot->Min.x) / w * t_last / file.frame_time;
+    const std::size_t f0 = static_cast<std::size_t>(std::floor(f));
+    REQUIRE(f0 + 1 < file.rows.size());
+    const float a = float(f - double(f0));
+    const float v = file.rows[f0][rotations[0]] * (1 - a) + file.rows[f0 + 1][rotations[0]] * a;
+    const float want_y = plot->Max.y - (v - lo) / (hi - lo) * h;
+    // The curve's pixels in that column: within 40 counts of its colour (240, 110, 90).
+    float sum = 0;
+    int n = 0;
+    for (int y = static_cast<int>(plot->Min.y); y < static_cast<int>(plot->Max.y); ++y) {
+      const unsigned char* p = r.image.at(x, y);
+      if (std::abs(p[0] - 240) < 40 && std::abs(p[1] - 110) < 40 && std::abs(p[2] - 90) < 40)
+        sum += float(y) + 0.5f, ++n;
+    }
+    INFO("column " << x << ": the file's value " << v << " is at y " << want_y);
+    REQUIRE(n > 0);
+    CHECK(std::abs(sum / float(n) - want_y) <= 2.0f);
+  }
 }
 
 }  // namespace mocap::test

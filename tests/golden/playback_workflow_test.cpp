@@ -558,7 +558,8 @@ TEST_CASE("command line: playback options are checked") {
 
 namespace {
 // The golden `name`, and its in-process twin (checked to render the same image) for what the
-// image means: every joint on its colour, the timeline on `frame` with the range first..last.
+// image means: every joint on its colour, the timeline on `frame` with the range first..last,
+// the selected RightForeArm's curve through the file's value at the playhead.
 void golden(const std::string& name, const std::string& args, const fs::path& file,
             std::size_t frame, std::size_t first, std::size_t last) {
   const auto png = output_dir() / (name + ".png");
@@ -572,6 +573,7 @@ void golden(const std::string& name, const std::string& args, const fs::path& fi
   mocap::test::check_joint_colours(twin.render, twin.scene(), img);
   const mocap::test::BvhText text = mocap::test::read_bvh_text(file);
   mocap::test::check_timeline(twin.render, frame, text.frames, text.frame_time, first, last);
+  mocap::test::check_curve_at_frame(twin.render, text, "RightForeArm", frame);
 }
 }  // namespace
 
