@@ -1,28 +1,41 @@
 // What a golden image means, checked apart from its baseline: every joint's 2D projection
 // (forward kinematics through the viewer's own camera) lands on a pixel of that joint's
-// colour, and the bone table's text (read back from ImGui's draw lists, glyph by glyph)
-// holds the values of the file (read by the test-side reader, tests/bvh_text_reader.h) in
-// the table's fixed-point format.
+// colour; the UI's text is read back from ImGui's draw lists, glyph by glyph, for the panel
+// checks in golden_panels.h (included at the end: the bone table against the file, read by
+// the test-side reader tests/bvh_text_reader.h, the timeline, the curves).
 #pragma once
 #include <imgui.h>
 #include <imgui_internal.h>  // the windows of the last frame (what covers the 3D view)
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "bvh_text_reader.h"
 #include "image_compare.h"
-#include "viewer/number_format.h"
 #include "viewer/render_backend.h"
 #include "viewer/scene_renderer.h"
 #include "viewer/viewer.h"
 
 namespace mocap::test {
+
+// One glyph ImGui drew: its pen position on the baseline and its character ('?' where the
+// clip rectangle cuts it); at_edge: the next glyph would not fit before the clip edge.
+struct DrawnGlyph {
+  float x, y;
+  char c;
+  bool at_edge;
+};
+
+// An ImGui window shown in the last frame: its name ("Bones", "##status") and rectangle.
+struct ShownWindow {
+  std::string name;
+  ImRect rect;
+  bool background = true;  // false: a window without background (drawn over the 3D view)
+};
 
 // A viewer rendering in this process: its image, and its camera for projections.
 struct InProcessRender {
@@ -31,23 +44,38 @@ struct InProcessRender {
   Image image;
   std::vector<std::string> text_lines;  // the UI's text, one entry per line of glyphs
   std::vector<ImRect> windows;          // the panels drawn over the 3D view
+  std::vector<ShownWindow> shown;       // every window shown, with its name
+  std::vector<DrawnGlyph> glyphs;       // every glyph drawn
+  std::vector<ImVec4> labels;           // the overlay labels' boxes (x0, y0, x1, y1)
+  std::vector<ImVec4> rings;            // the no-sensor rings' boxes (a ring 3 to 6 px out)
+  std::vector<ImDrawVert> vertices;     // every vertex ImGui drew (position, colour)
+  // The text lines drawn inside the window named `name` (none if it is not shown).
+  std::vector<std::string> lines_in(const std::string& name) const;
 };
+
+// The ImGui windows shown in the last frame (panels, status line, dialogs).
+inline std::vector<ShownWindow> shown_window_list() {
+  std::vector<ShownWindow> list;
+  for (ImGuiWindow* w : GImGui->Windows)
+    if (w->Active && !w->Hidden)
+      list.push_back({w->Name, w->Rect(), !(w->Flags & ImGuiWindowFlags_NoBackground)});
+  return list;
+}
 
 // The rectangles of the ImGui windows shown in the last frame (panels, status line).
 inline std::vector<ImRect> shown_windows() {
   std::vector<ImRect> rects;
-  for (ImGuiWindow* w : GImGui->Windows)
-    if (w->Active && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoBackground))
-      rects.push_back(w->Rect());
+  for (const ShownWindow& w : shown_window_list())
+    if (w.background) rects.push_back(w.rect);
   return rects;
 }
 
-// ImGui's last draw data as text: every glyph quad mapped back to its character through
-// the font atlas, grouped into lines by position, a gap of more than one cell a space.
-inline std::vector<std::string> drawn_text_lines() {
+// ImGui's last draw data as glyphs: every glyph quad mapped back to its character through
+// the font atlas.
+inline std::vector<DrawnGlyph> drawn_glyphs() {
   ImDrawData* data = ImGui::GetDrawData();
-  std::vector<std::string> lines;
-  if (!data) return lines;
+  std::vector<DrawnGlyph> glyphs;
+  if (!data) return glyphs;
   ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
   // (U0, V0) of every visible ASCII glyph, sorted for lookup (a vector: the golden tests
   // replace operator new, and GCC then warns on a std::map's nodes). A quad's top-left
@@ -63,12 +91,6 @@ inline std::vector<std::string> drawn_text_lines() {
       glyph_at_uv.push_back({{g.U0, g.V0}, static_cast<char>(g.Codepoint), g.X0, g.Y0, g.U1, g.V1});
   std::sort(glyph_at_uv.begin(), glyph_at_uv.end(),
             [](const Known& a, const Known& b) { return a.uv < b.uv; });
-  struct Placed {
-    float x, y;
-    char c;
-    bool at_edge;  // the next glyph would not fit before the clip rectangle's right edge
-  };
-  std::vector<Placed> glyphs;
   for (int l = 0; l < data->CmdListsCount; ++l) {
     const ImDrawList* list = data->CmdLists[l];
     for (const ImDrawCmd& cmd : list->CmdBuffer) {
@@ -81,27 +103,44 @@ inline std::vector<std::string> drawn_text_lines() {
         const std::pair<float, float> uv{tl.uv.x, tl.uv.y};
         const auto it = std::lower_bound(glyph_at_uv.begin(), glyph_at_uv.end(), uv,
                                          [](const Known& e, const auto& k) { return e.uv < k; });
-        if (it == glyph_at_uv.end() || it->uv != uv || br.uv.x != it->u1 || br.uv.y != it->v1)
+        // ImGui cuts a glyph at a clip rectangle's right or bottom edge on the CPU: its quad
+        // and texture corner there move (the top-left corner stays).
+        if (it == glyph_at_uv.end() || it->uv != uv || (br.uv.x != it->u1 && br.uv.y != it->v1))
           continue;
         i += 5;
         // A glyph the clip rectangle cuts is unreadable: '?'. So is the end of a word at the
         // clip edge (ImGui drops the glyphs beyond it): '?' after it. A cut cell then reads
         // as no number.
         const ImVec4& c = cmd.ClipRect;
-        const bool cut = tl.pos.x < c.x || tl.pos.y < c.y || br.pos.x > c.z || br.pos.y > c.w;
+        const bool cut = tl.pos.x < c.x || tl.pos.y < c.y || br.pos.x > c.z || br.pos.y > c.w ||
+                         br.uv.x != it->u1 || br.uv.y != it->v1;
         const float advance = font->FallbackAdvanceX > 0 ? font->FallbackAdvanceX : 7.0f;
         glyphs.push_back({tl.pos.x - it->x0, tl.pos.y - it->y0, cut ? '?' : it->c,
                           tl.pos.x - it->x0 + advance > c.z});
       }
     }
   }
-  std::sort(glyphs.begin(), glyphs.end(), [](const Placed& a, const Placed& b) {
+  return glyphs;
+}
+
+// Glyphs as text: grouped into lines by position, a gap of more than one cell a space; only
+// the glyphs whose pen position is inside `within` when given.
+inline std::vector<std::string> text_lines_of(std::vector<DrawnGlyph> glyphs,
+                                              const ImRect* within = nullptr) {
+  if (within)
+    glyphs.erase(
+        std::remove_if(glyphs.begin(), glyphs.end(),
+                       [&](const DrawnGlyph& g) { return !within->Contains(ImVec2(g.x, g.y)); }),
+        glyphs.end());
+  std::sort(glyphs.begin(), glyphs.end(), [](const DrawnGlyph& a, const DrawnGlyph& b) {
     return std::lround(a.y) != std::lround(b.y) ? a.y < b.y : a.x < b.x;
   });
+  ImFont* font = ImGui::GetIO().Fonts->Fonts[0];
   const float cell = font->FallbackAdvanceX > 0 ? font->FallbackAdvanceX : 7.0f;
+  std::vector<std::string> lines;
   long row_y = -1;
   float last_x = 0;
-  for (const Placed& g : glyphs) {
+  for (const DrawnGlyph& g : glyphs) {
     if (lines.empty() || std::lround(g.y) > row_y + 2) {
       lines.emplace_back();
       row_y = std::lround(g.y);
@@ -113,6 +152,49 @@ inline std::vector<std::string> drawn_text_lines() {
     last_x = g.x;
   }
   return lines;
+}
+
+// ImGui's last draw data as text lines (drawn_glyphs, text_lines_of).
+inline std::vector<std::string> drawn_text_lines() {
+  return text_lines_of(drawn_glyphs());
+}
+
+inline std::vector<std::string> InProcessRender::lines_in(const std::string& name) const {
+  for (const ShownWindow& w : shown)
+    if (w.name == name) return text_lines_of(glyphs, &w.rect);
+  return {};
+}
+
+// What the last frame of `r.view` drew: its pixels, glyphs, text lines, windows and labels.
+inline void capture_frame(InProcessRender& r) {
+  r.glyphs = drawn_glyphs();
+  r.text_lines = text_lines_of(r.glyphs);
+  r.shown = shown_window_list();
+  r.windows = shown_windows();
+  const auto labels = r.view->label_rects(), rings = r.view->ring_rects();
+  r.labels.assign(labels.begin(), labels.end());
+  r.rings.assign(rings.begin(), rings.end());
+  r.vertices.clear();
+  if (const ImDrawData* data = ImGui::GetDrawData())
+    for (int l = 0; l < data->CmdListsCount; ++l)
+      r.vertices.insert(r.vertices.end(), data->CmdLists[l]->VtxBuffer.begin(),
+                        data->CmdLists[l]->VtxBuffer.end());
+  glm::ivec2 size;
+  r.view->read_pixels(r.image.rgba, size);
+  r.image.width = size.x;
+  r.image.height = size.y;
+}
+
+// Whether `twin` (rendered in this process) shows what `shot` (the binary's image) shows,
+// by the golden tolerance: the same camera, panels and text (a changed digit is dense in
+// one 16 x 16 tile and fails GoldenTolerance::max_per_tile).
+inline void check_twin_agrees(const Image& shot, const InProcessRender& twin) {
+  const GoldenTolerance tolerance;
+  const CompareResult r = compare_images(shot, twin.image, tolerance.channel);
+  CHECK_MESSAGE(passes(r, tolerance), "the in-process twin renders another image than the binary: "
+                                          << r.differing << " pixels differ, " << r.worst_tile
+                                          << " in the tile at (" << r.worst_tile_x << ", "
+                                          << r.worst_tile_y << ")");
 }
 
 // Renders `scene` with `settings` (deterministic) at w x h: three frames, as the app does.
@@ -127,12 +209,7 @@ inline InProcessRender render_in_process(viewer::Scene& scene, viewer::ViewerSet
   r.view = std::make_unique<viewer::Viewer>(*r.backend, settings);
   REQUIRE_MESSAGE(r.view->init(error), error);
   for (int i = 0; i < 3; ++i) r.view->frame(scene, connection, 1.0f / 60.0f);
-  r.text_lines = drawn_text_lines();
-  r.windows = shown_windows();
-  glm::ivec2 size;
-  r.view->read_pixels(r.image.rgba, size);
-  r.image.width = size.x;
-  r.image.height = size.y;
+  capture_frame(r);
   return r;
 }
 
@@ -169,11 +246,13 @@ inline glm::vec3 joint_colour(const viewer::Scene& scene, std::size_t a, std::si
 // Every joint inside the image and not under a panel lands on (within `radius` px of) a
 // pixel of its colour in `img`, projected through `twin`'s camera (the same scene and
 // settings rendered in process). Joints hidden behind others are listed: at most
-// `allowed_hidden` of them pass.
+// `allowed_hidden` of them pass. A joint not on its colour with an overlay label or a
+// no-sensor ring over it, or the trail's end on it, is excused and counted: more joints must
+// be found on their colour than are excused.
 inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene& scene,
                                 const Image& img, std::size_t allowed_hidden = 0, int radius = 2) {
   const viewer::Viewer& view = *twin.view;
-  std::size_t checked = 0;
+  std::size_t checked = 0, under_label = 0;
   std::string missing;
   std::size_t missed = 0;
   for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
@@ -185,7 +264,23 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
       if (std::any_of(twin.windows.begin(), twin.windows.end(),
                       [&](const ImRect& w) { return w.Contains(ImVec2(p.x, p.y)); }))
         continue;  // under a panel
-      ++checked;
+      // A label's box (with its margin of a pixel) or a no-sensor ring (3 to 6 px from its
+      // joint, within a pixel and a half) over the joint's own pixel: the label may hide it.
+      const auto label_over = [&](const ImVec4& l) {
+        return l.x < float(x) && float(x) < l.z && l.y < float(y) && float(y) < l.w;
+      };
+      const auto ring_over = [&](const ImVec4& box) {
+        const float cx = 0.5f * (box.x + box.z) - x, cy = 0.5f * (box.y + box.w) - y;
+        const float outer = 0.5f * (box.z - box.x), inner = outer * 0.5f;
+        const float d = std::sqrt(cx * cx + cy * cy);
+        return d <= outer + 1.5f && d >= inner - 1.5f;
+      };
+      // The trail ends at its joint, drawn over it (transparent: a blend of the two colours).
+      const bool trail_end = scene.trail.avatar == static_cast<int>(a) &&
+                             scene.trail.joint == static_cast<int>(j) &&
+                             scene.trail.trail.size() > 1;
+      const bool under = std::any_of(twin.labels.begin(), twin.labels.end(), label_over) ||
+                         std::any_of(twin.rings.begin(), twin.rings.end(), ring_over) || trail_end;
       // Its sphere, or where the sphere is smaller than the bones meeting there (finger tips,
       // far away) the bone it owns or the parent's bone that ends in it: all of them this
       // joint's or its parent's colour, none another joint's.
@@ -198,7 +293,11 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
         for (int dx = -radius; dx <= radius && !found; ++dx)
           for (const glm::vec3& want : wants)
             found = found || has_colour_of(img.at(x + dx, y + dy), want);
-      if (!found) {
+      if (found) {
+        ++checked;
+      } else if (under) {
+        ++under_label;  // hidden by a label or the trail: excused, counted
+      } else {
         ++missed;
         const unsigned char* c = img.at(x, y);
         missing += "avatar " + std::to_string(a) + " " + av.skeleton.joints[j].name + " at (" +
@@ -208,90 +307,15 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
       }
     }
   }
+  MESSAGE("joint colours: " << checked << " joints on their colour, " << under_label
+                            << " under a label or the trail excused, " << missed
+                            << " not on their colour");
   INFO("joints not on their colour: " << missing);
   CHECK(checked > 0);
+  CHECK(checked > under_label);
   CHECK(missed <= allowed_hidden);
 }
 
-// The value words of the bone-table line of `joint`: the words after its name, short name,
-// sensor and (live) health, "-" (a channel it lacks) left out, up to the first that is no
-// number; as many as the table's width shows. nullopt: no such line drawn.
-inline std::optional<std::vector<std::string>> table_values(const std::vector<std::string>& lines,
-                                                            const std::string& joint) {
-  for (const std::string& line : lines) {
-    std::vector<std::string> words;
-    for (std::size_t at = 0; at < line.size();) {
-      const std::size_t end = std::min(line.find(' ', at), line.size());
-      words.push_back(line.substr(at, end - at));
-      at = end + 1;
-    }
-    const auto name = std::find(words.begin(), words.end(), joint);
-    if (name == words.end() || name == words.begin() || words.end() - name < 3) continue;
-    auto w = name + 3;  // past the short name and the sensor
-    if (w != words.end() && (*w == "ok" || *w == "JUMP" || *w == "FROZEN")) ++w;
-    std::vector<std::string> values;
-    for (; w != words.end(); ++w) {
-      if (*w == "-") continue;
-      float v = 0;
-      const auto [end, ec] = std::from_chars(w->data(), w->data() + w->size(), v);
-      if (ec != std::errc() || end != w->data() + w->size()) break;
-      values.push_back(*w);
-    }
-    return values;
-  }
-  return std::nullopt;
-}
-
-// `v` as the table writes it: fixed point at `decimals` (viewer/number_format.h).
-inline std::string fixed_text(float v, int decimals) {
-  char buf[viewer::kFixedTextSize];
-  return std::string(viewer::format_fixed(v, decimals, buf));
-}
-
-// The bone table (as drawn) holds, for every joint row it shows, the file's values of
-// `frame` (strtof of the file's text) in the table's fixed-point format: rotations at
-// `decimals`, positions in centimetres at `decimals` or in metres (x 0.01, as the table
-// scales them) at `decimals` + 2 (the same step); rotation channels in the file's order,
-// then X/Y/Z position. A row may be cut at the panel's edge: every value shown must match,
-// the last one shown at least as a prefix (its end may be clipped), and at least the first
-// rotation must show. At least `min_rows` rows must be found, `must_show` among them.
-inline void check_table_matches_file(const std::vector<std::string>& lines, const BvhText& file,
-                                     std::size_t frame, bool metres, std::size_t min_rows,
-                                     const std::string& must_show, int decimals = 2) {
-  REQUIRE(frame < file.rows.size());
-  std::size_t first = 0, rows_found = 0;
-  bool shown = false;
-  for (std::size_t j = 0; j < file.joints.size(); ++j) {
-    const auto& names = file.channel_names[j];
-    std::vector<std::string> want;
-    std::string pos[3];
-    bool any_pos = false;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      const float v = file.rows[frame][first + k];
-      if (names[k].find("rotation") != std::string::npos) {
-        want.push_back(fixed_text(v, decimals));
-      } else {
-        pos[names[k][0] - 'X'] =
-            metres ? fixed_text(v * (1.0f / 100.0f), decimals + 2) : fixed_text(v, decimals);
-        any_pos = true;
-      }
-    }
-    first += names.size();
-    if (any_pos) want.insert(want.end(), pos, pos + 3);
-    const auto got = table_values(lines, file.joints[j]);
-    if (!got) continue;
-    ++rows_found;
-    shown |= file.joints[j] == must_show;
-    INFO("joint " << file.joints[j]);
-    REQUIRE(!got->empty());
-    REQUIRE(got->size() <= want.size());
-    for (std::size_t k = 0; k + 1 < got->size(); ++k) CHECK((*got)[k] == want[k]);
-    const std::string& last = got->back();
-    CHECK_MESSAGE(want[got->size() - 1].rfind(last, 0) == 0,
-                  "shown " << last << ", the file says " << want[got->size() - 1]);
-  }
-  CHECK(rows_found >= min_rows);
-  CHECK_MESSAGE(shown, must_show << "'s row is not drawn");
-}
-
 }  // namespace mocap::test
+
+#include "golden_panels.h"  // IWYU pragma: export
