@@ -140,8 +140,11 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
 
 void ConnectionPanel::draw_live_state(const ConnectionView& c) {
   if (!c.reason.empty() && c.reason != c.error) {
+    // Without the client's countdown at the time of the failure ("; retrying in 4 s"): the
+    // live one follows ("next try in 0.7 s"), and two numbers would disagree.
+    const std::size_t cut = std::min(c.reason.find("; retrying"), c.reason.size());
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("%s", c.reason.c_str());
+    ImGui::TextWrapped("%.*s", static_cast<int>(cut), c.reason.c_str());
     ImGui::PopStyleColor();
   }
   if (c.state == ConnectionView::State::Retrying && c.retry_in_s >= 0.0) {
@@ -165,7 +168,7 @@ void ConnectionPanel::draw_live_state(const ConnectionView& c) {
 void ConnectionPanel::draw_network_health(const ConnectionView& c) {
   const bool trouble = c.late_frames > 0 || c.missing_frames > 0;
   char health[96];
-  std::snprintf(health, sizeof health, "| late %llu  missing %llu",
+  std::snprintf(health, sizeof health, "late %llu  missing %llu",
                 static_cast<unsigned long long>(c.late_frames),
                 static_cast<unsigned long long>(c.missing_frames));
   flow(ImGui::CalcTextSize(health).x);
