@@ -112,6 +112,9 @@ class LiveSource {
   const ClientConfig& config() const { return config_; }
   StreamServer* demo_server() { return demo_.get(); }
 
+  // Where the next take without a name goes (the Connection panel's takes folder).
+  void set_takes_dir(std::filesystem::path dir) { takes_dir_ = std::move(dir); }
+
  private:
   void fill_view(const ClientStatus& status, viewer::ConnectionView& view);
   void fill_stream_view(const ClientStatus& status, viewer::ConnectionView& view);

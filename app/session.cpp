@@ -327,6 +327,11 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
     playback_.prime_trail(scene_);
   }
   if (req.trail_seconds) scene_.trail.trail.set_length(*req.trail_seconds);
+  if (req.takes_dir) {  // kept as typed (saved so), used with ~ expanded
+    options_.takes_dir = *req.takes_dir;
+    connection_.takes_dir = *req.takes_dir;
+    if (live_) live_->set_takes_dir(expand_home(*req.takes_dir));
+  }
   if (req.host) connection_.host = *req.host;
   if (req.port) connection_.port = *req.port;
   if (req.udp) connection_.udp = *req.udp;

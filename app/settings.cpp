@@ -69,14 +69,16 @@ std::filesystem::path config_dir() {
 
 std::filesystem::path expand_home(const std::string& path) {
   if (path.empty() || path[0] != '~' || (path.size() > 1 && path[1] != '/' && path[1] != '\\'))
-    return path;
+    return platform::utf8_path(path);
   const char* home = std::getenv("HOME");
 #ifdef _WIN32
   if (!home || home[0] == '\0') home = std::getenv("USERPROFILE");
 #endif
-  if (!home || home[0] == '\0') return path;
+  if (!home || home[0] == '\0') return platform::utf8_path(path);
+  // The environment is in the system's narrow encoding; the rest is UTF-8 (the command
+  // line and settings.ini).
   if (path.size() <= 2) return std::filesystem::path(home);  // "~" or "~/"
-  return std::filesystem::path(home) / path.substr(2);
+  return std::filesystem::path(home) / platform::utf8_path(path.substr(2));
 }
 
 SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions& options) {

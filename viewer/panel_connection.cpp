@@ -136,6 +136,14 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
                 c.takes_dir.empty() ? "the current folder" : c.takes_dir.c_str());
   ImGui::SetNextItemWidth(width_before_label("record to"));
   ImGui::InputTextWithHint("record to", hint, record_buffer_, sizeof record_buffer_);
+  // The takes folder is a setting (settings.ini's takes_dir, --takes-dir): set here when
+  // the field is left or Enter is pressed; the next take goes there.
+  if (!takes_editing_) std::snprintf(takes_buffer_, sizeof takes_buffer_, "%s", c.takes_dir.c_str());
+  ImGui::SetNextItemWidth(width_before_label("takes folder"));
+  ImGui::InputTextWithHint("takes folder", "the current folder", takes_buffer_,
+                           sizeof takes_buffer_);
+  takes_editing_ = ImGui::IsItemActive();
+  if (ImGui::IsItemDeactivatedAfterEdit()) ctx.requests.takes_dir = takes_buffer_;
 }
 
 void ConnectionPanel::draw_live_state(const ConnectionView& c) {

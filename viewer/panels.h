@@ -31,6 +31,8 @@ class ConnectionPanel {
   char host_buffer_[128] = "127.0.0.1";
   int port_value_ = 7001;
   char record_buffer_[256] = "";  // empty: a new timestamped take in the takes folder
+  char takes_buffer_[256] = "";   // the takes folder, while the user edits it
+  bool takes_editing_ = false;
   bool fields_loaded_ = false;
 };
 

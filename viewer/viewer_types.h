@@ -126,6 +126,7 @@ struct UiRequests {
   std::optional<NeuronVariant> variant;
   bool record_start = false, record_stop = false;
   std::string record_path;
+  std::optional<std::string> takes_dir;  // the takes folder as typed ("~/takes" allowed)
   std::optional<std::string> open_take;  // "Open take": play the file just recorded
   bool toggle_pause = false;
   int step_frames = 0;  // -1 / +1 from the arrow keys

@@ -18,6 +18,8 @@
 
 #include "app/demo_source.h"
 #include "app/live_source.h"
+#include "app/session.h"
+#include "app/settings.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
@@ -313,6 +315,54 @@ TEST_CASE("recording from the panel: start, elapsed and frames, stop, the take t
   CHECK(take.skeleton.values_per_frame == 354);
   CHECK(take.frame_count == view.record_frames);
   CHECK(take.frame_count >= 60);
+}
+
+TEST_CASE("the takes folder set in the window: the next take goes there, and it is saved") {
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 120.0;
+  StreamServer server(app::demo_clip(), so);
+  server.start();
+  const auto dir = mocap::test::output_dir() / "takes_folder";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto ini = dir / "settings.ini";
+  app::ViewerOptions options;
+  options.takes_dir = (dir / "first").string();
+  options.connect = "127.0.0.1:" + std::to_string(server.port());
+  app::Session session{ini, options};
+  viewer::ViewerSettings& settings = options.view;
+  REQUIRE(session.open_start_scene(options, settings) == 0);
+  REQUIRE(session.start_live(options, settings) == 0);  // as the window does
+  CHECK(session.connection().takes_dir == (dir / "first").string());
+  viewer::UiRequests req;
+  req.takes_dir = (dir / "second").string();  // what the panel's field sends
+  session.apply(req, settings);
+  CHECK(session.connection().takes_dir == (dir / "second").string());
+  req.clear();
+  req.record_start = true;  // no name: a new take in the takes folder
+  session.apply(req, settings);
+  for (int i = 0; i < 500 && session.connection().record_frames < 30; ++i) {
+    session.update(1.0 / 60.0, settings);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  CHECK(session.connection().record_frames >= 30);
+  req.clear();
+  req.record_stop = true;
+  session.apply(req, settings);
+  for (int i = 0; i < 500 && session.connection().last_take.empty(); ++i) {
+    session.update(1.0 / 60.0, settings);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  const std::filesystem::path take = session.connection().last_take;
+  CHECK(take.parent_path() == dir / "second");
+  CHECK(std::filesystem::exists(take));
+  CHECK_FALSE(std::filesystem::exists(dir / "first"));
+  session.save(settings);
+  app::ViewerOptions again;
+  CHECK(mocap::load_settings(ini, again).warnings.empty());
+  CHECK(again.takes_dir == (dir / "second").string());
 }
 
 TEST_CASE("--demo in-process: two avatars over real TCP, side by side, moving") {
