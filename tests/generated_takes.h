@@ -156,7 +156,7 @@ inline const std::vector<GeneratedTake>& generated_takes() {
     zxy.skeleton = generic_skeleton("", "ZXY", chain);
     fill_motion(zxy, 455, 0.033333);
     add("generic-zxy-19j-crlf", std::move(zxy), std::nullopt, true, true);
-    // Big: 4 000 frames of 354 values, about 10 MB: its lines cross the file reader's 1 MB
+    // Big: 4 000 frames of 354 values, about 8 MB: its lines cross the file reader's 1 MB
     // buffer at odd places.
     Clip big = make_demo_clip(1.0, 60.0);
     Clip large = big;

@@ -67,7 +67,8 @@ echo "| defect | what it breaks | tests that failed |"
 echo "|---|---|---|"
 for d in "${defects[@]}"; do
   what=$(python3 tests/mutations/defects.py list | awk -F'\t' -v d="$d" '$1 == d { print $2 }')
-  n=$(grep -c . "$out/$d" 2>/dev/null || echo 0)
+  n=$(grep -c . "$out/$d" 2>/dev/null)
+  n=${n:-0}
   if [ "$n" -eq 0 ]; then failed="NONE - the suite does not notice"
   else failed="$n: $(paste -sd ';' "$out/$d" | sed 's/;/; /g')"; fi
   echo "| $d | $what | $failed |"
