@@ -69,6 +69,8 @@ class Viewer {
   void frame_all(const Scene& scene) { rig_.frame_all(scene); }
   // The 3D view's rectangle (display coordinates: x, y, w, h) and its view-projection.
   const glm::vec4& view_rect() const { return layout_.view_rect(); }
+  // The docked layout; its sizes() are what the splitters set (and imgui.ini keeps).
+  ScreenLayout& layout() { return layout_; }
   glm::mat4 view_projection() const;
   // Where a display point falls on screen, and what solid is under it (the last frame's).
   glm::vec2 project(const glm::vec3& world) const;

@@ -120,6 +120,46 @@ TEST_CASE("paused on a frame, the table shows that frame exactly as the file wri
     REQUIRE(t.avatar().pose.joint_global[j] == pose.joint_global[j]);
 }
 
+TEST_CASE("the table's positions as drawn: centimetres as the file writes them, metres / 100") {
+  // The right column dragged wide (as a splitter does), so that the position columns show.
+  const fs::path path = two_decimal_take();
+  const mocap::test::BvhText file = mocap::test::read_bvh_text(path);
+  for (const bool metres : {false, true}) {
+    CAPTURE(metres);
+    Take t(path);
+    t.playback.clock().seek_frame(150);
+    t.playback.update_avatar(t.avatar());
+    t.playback.describe(t.scene);
+    mocap::test::InProcessRender r;
+    std::string error;
+    r.backend = viewer::make_offscreen_backend(2400, 1160, error);  // every row, every column
+    REQUIRE_MESSAGE(r.backend, error);
+    viewer::ViewerSettings settings;
+    settings.deterministic = true;
+    REQUIRE(viewer::parse_panels("bones", settings.panels, error));
+    settings.units = metres ? viewer::Units::Metres : viewer::Units::Centimetres;
+    r.view = std::make_unique<viewer::Viewer>(*r.backend, settings);
+    REQUIRE_MESSAGE(r.view->init(error), error);
+    r.view->layout().sizes().right = 1000.0f;
+    for (int i = 0; i < 3; ++i) r.view->frame(t.scene, {}, 1.0f / 60.0f);
+    mocap::test::capture_frame(r);
+    const std::vector<std::string> lines = r.lines_in("Bones");
+    mocap::test::TableExpect expect;
+    expect.metres = metres;
+    expect.min_rows = 59;
+    expect.must_show = "Hips";
+    mocap::test::check_table_matches_file(lines, file, 150, expect);
+    // Every row drawn shows all six values: its three rotations and its three positions.
+    std::size_t rows = 0;
+    for (const mocap::test::TableRow& row : mocap::test::table_rows(lines)) {
+      CAPTURE(row.index);
+      CHECK(mocap::test::row_values(row, mocap::test::TableLayout::Neuron).size() == 6);
+      ++rows;
+    }
+    CHECK(rows == 59);
+  }
+}
+
 TEST_CASE("--time between two frames, paused: on the frame it names") {
   Take t(mocap::test::source_dir() / "assets" / "demo.bvh");
   app::ViewerOptions o;
