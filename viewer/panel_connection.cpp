@@ -138,7 +138,8 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
   ImGui::InputTextWithHint("record to", hint, record_buffer_, sizeof record_buffer_);
   // The takes folder is a setting (settings.ini's takes_dir, --takes-dir): set here when
   // the field is left or Enter is pressed; the next take goes there.
-  if (!takes_editing_) std::snprintf(takes_buffer_, sizeof takes_buffer_, "%s", c.takes_dir.c_str());
+  if (!takes_editing_)
+    std::snprintf(takes_buffer_, sizeof takes_buffer_, "%s", c.takes_dir.c_str());
   ImGui::SetNextItemWidth(width_before_label("takes folder"));
   ImGui::InputTextWithHint("takes folder", "the current folder", takes_buffer_,
                            sizeof takes_buffer_);

@@ -270,8 +270,9 @@ void StatusLine::draw(PanelContext& ctx) {
       const Avatar& av = scene.avatars[static_cast<std::size_t>(
           std::clamp(scene.selected_avatar, 0, static_cast<int>(scene.avatars.size()) - 1))];
       if (scene.selected_joint < static_cast<int>(av.skeleton.joints.size()))
-        std::snprintf(f.add(2), n, "selected %s",
-                      av.skeleton.joints[static_cast<std::size_t>(scene.selected_joint)].name.c_str());
+        std::snprintf(
+            f.add(2), n, "selected %s",
+            av.skeleton.joints[static_cast<std::size_t>(scene.selected_joint)].name.c_str());
     }
     f.fit(ImGui::GetContentRegionAvail().x);
     f.draw(false);

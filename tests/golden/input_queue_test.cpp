@@ -58,7 +58,7 @@ TEST_CASE("input queue: Ctrl released before O between two frames still makes Ct
   q.push_key(GLFW_KEY_O, GLFW_RELEASE);
   q.replay(f.io());
   CHECK(f.io().KeysDown[GLFW_KEY_O]);
-  CHECK(f.io().KeyCtrl);  // the frame that sees O down sees Ctrl down too
+  CHECK(f.io().KeyCtrl);    // the frame that sees O down sees Ctrl down too
   CHECK(q.pending() == 2);  // Ctrl's release waits for the next frame
   q.replay(f.io());
   CHECK_FALSE(f.io().KeyCtrl);

@@ -65,7 +65,8 @@ TEST_CASE(
   const fs::path out = output_dir() / "window-export-sheet.png";
   fs::remove(out);
   viewer::UiRequests req;
-  req.export_clip = viewer::UiRequests::ClipExport{out.string(), true, 0.0, 4, false, 160, 90, std::nullopt};
+  req.export_clip =
+      viewer::UiRequests::ClipExport{out.string(), true, 0.0, 4, false, 160, 90, std::nullopt};
   w.ask(req);
   REQUIRE(w.session.scene().export_job.running);
   const std::vector<float> progress = w.run();
@@ -92,7 +93,8 @@ TEST_CASE("File > Export: a freely orbited camera is exported where it is (--orb
   const fs::path out = output_dir() / "window-export-orbit.png";
   fs::remove(out);
   viewer::UiRequests req;
-  req.export_clip = viewer::UiRequests::ClipExport{out.string(), true, 0.0, 4, false, 160, 90, std::nullopt};
+  req.export_clip =
+      viewer::UiRequests::ClipExport{out.string(), true, 0.0, 4, false, 160, 90, std::nullopt};
   req.export_clip->orbit = viewer::OrbitView{-60.0f, 30.0f, 250.0f, glm::vec3(0, 100, 0)};
   w.ask(req);
   w.run();
@@ -100,14 +102,14 @@ TEST_CASE("File > Export: a freely orbited camera is exported where it is (--orb
   REQUIRE(fs::exists(out));
   auto sheet_by_hand = [&](const std::string& name, const std::string& camera) {
     const fs::path path = output_dir() / name;
-    const std::string command = "'" + std::string(MOCAP_VIEWER_EXE) +
-                                "' --headless --contact-sheet '" + path.string() +
-                                "' --count 4 --size 160x90 " + camera + " '" + w.options.file +
-                                "' > /dev/null 2>&1";
+    const std::string command =
+        "'" + std::string(MOCAP_VIEWER_EXE) + "' --headless --contact-sheet '" + path.string() +
+        "' --count 4 --size 160x90 " + camera + " '" + w.options.file + "' > /dev/null 2>&1";
     REQUIRE(std::system(command.c_str()) == 0);
     return read_bytes(path);
   };
-  CHECK(read_bytes(out) == sheet_by_hand("window-export-orbit-cli.png", "--orbit -60,30,250,0,100,0"));
+  CHECK(read_bytes(out) ==
+        sheet_by_hand("window-export-orbit-cli.png", "--orbit -60,30,250,0,100,0"));
   CHECK(read_bytes(out) != sheet_by_hand("window-export-front-cli.png", ""));
 }
 
@@ -116,7 +118,8 @@ TEST_CASE("File > Export: Cancel stops a clip and leaves no file, not even the p
   const fs::path out = output_dir() / "window-export-cancel.mp4";
   fs::remove(out);
   viewer::UiRequests req;
-  req.export_clip = viewer::UiRequests::ClipExport{out.string(), false, 0.0, 12, true, 640, 360, std::nullopt};
+  req.export_clip =
+      viewer::UiRequests::ClipExport{out.string(), false, 0.0, 12, true, 640, 360, std::nullopt};
   w.ask(req);
   REQUIRE(w.session.scene().export_job.running);
   // Once it is under way (frames encoded), Cancel.
@@ -145,7 +148,8 @@ TEST_CASE("File > Export: a clip that cannot be written says why, in the window"
   WindowSession w;
   const fs::path out = output_dir() / "no-such-folder" / "take.mp4";
   viewer::UiRequests req;
-  req.export_clip = viewer::UiRequests::ClipExport{out.string(), false, 0.0, 12, false, 320, 180, std::nullopt};
+  req.export_clip =
+      viewer::UiRequests::ClipExport{out.string(), false, 0.0, 12, false, 320, 180, std::nullopt};
   const int serial = w.session.scene().export_job.error_serial;
   w.ask(req);
   w.run(60.0);
