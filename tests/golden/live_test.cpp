@@ -39,6 +39,15 @@ using mocap::app::LiveSource;
 
 namespace {
 
+// The demo clip served on a free port, in a loop at 120 Hz (as a sender serves a suit).
+ServerOptions looping_120hz() {
+  ServerOptions so;
+  so.port = 0;
+  so.loop = true;
+  so.rate_hz = 120.0;
+  return so;
+}
+
 // Frame k of a clip as the decoder would hand it over for `avatar`, received at `t` s.
 Frame frame_of(const Clip& clip, std::size_t k, std::uint32_t avatar, double t) {
   Frame f;
@@ -177,11 +186,7 @@ TEST_CASE("a jumping sensor is red in the 3D view and its row in the bone table 
 }
 
 TEST_CASE("connect, disconnect and reconnect through the panel's requests") {
-  ServerOptions so;
-  so.port = 0;
-  so.loop = true;
-  so.rate_hz = 120.0;
-  StreamServer server(app::demo_clip(), so);
+  StreamServer server(app::demo_clip(), looping_120hz());
   server.start();
 
   LiveOptions lo;  // not connected at start, as a window opens
@@ -280,11 +285,7 @@ TEST_CASE("a sender that is not there: retrying, with the reason and a countdown
 }
 
 TEST_CASE("recording from the panel: start, elapsed and frames, stop, the take to open") {
-  ServerOptions so;
-  so.port = 0;
-  so.loop = true;
-  so.rate_hz = 120.0;
-  StreamServer server(app::demo_clip(), so);
+  StreamServer server(app::demo_clip(), looping_120hz());
   server.start();
   LiveOptions lo;
   lo.config.port = server.port();
@@ -318,11 +319,7 @@ TEST_CASE("recording from the panel: start, elapsed and frames, stop, the take t
 }
 
 TEST_CASE("the takes folder set in the window: the next take goes there, and it is saved") {
-  ServerOptions so;
-  so.port = 0;
-  so.loop = true;
-  so.rate_hz = 120.0;
-  StreamServer server(app::demo_clip(), so);
+  StreamServer server(app::demo_clip(), looping_120hz());
   server.start();
   const auto dir = mocap::test::output_dir() / "takes_folder";
   std::filesystem::remove_all(dir);
