@@ -1,6 +1,6 @@
-// The file-access layer written once for both systems: reads in pieces or whole with their
-// bounds and checks, and take files (create, append, patch, sync, close) with their
-// messages, on the system calls of native_file.h.
+// The file-access layer written once for both systems: reads in pieces with their bounds
+// and checks, and take files (create, append, patch, sync, close) with their messages, on
+// the system calls of native_file.h.
 #include "stream/platform/file_io.h"
 
 #include <algorithm>
@@ -91,22 +91,6 @@ bool FileReader::read(char* into, std::size_t max, std::size_t& got, std::string
     got += static_cast<std::size_t>(n);
   }
   offset_ += got;
-  return true;
-}
-
-bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
-                     std::string& error) {
-  out = FileBytes{};
-  FileReader reader;
-  if (!reader.open(path, max_bytes, error)) return false;
-  const std::size_t size = static_cast<std::size_t>(reader.size());
-  out.data.reset(new char[size > 0 ? size : 1]);
-  std::size_t got = 0;
-  if (!reader.read(out.data.get(), size, got, error)) {
-    out = FileBytes{};
-    return false;
-  }
-  out.size = got;
   return true;
 }
 

@@ -1,8 +1,8 @@
-// The one file-access layer of stream/: a regular file read front to back in pieces or
-// whole (regular files only, with a size bound) and a take file written, patched in place
-// and synced. The interface
-// holds no POSIX or Win32 type: file_io.cpp implements it once, on the few system calls of
-// native_file.h (system_posix.cpp, system_win32.cpp). Names are UTF-8 on both systems.
+// The one file-access layer of stream/: a regular file read front to back in pieces
+// (regular files only, with a size bound) and a take file written, patched in place and
+// synced. The interface holds no POSIX or Win32 type: file_io.cpp implements it once, on
+// the few system calls of native_file.h (system_posix.cpp, system_win32.cpp). Names are
+// UTF-8 on both systems.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -17,13 +17,6 @@ namespace mocap::platform {
 // bytes in the ANSI code page), and a path's name in UTF-8, for messages and options.
 std::filesystem::path utf8_path(std::string_view name);
 std::string utf8_string(const std::filesystem::path& path);
-
-// A file's bytes, read once. Not zero-filled before the read (a clip can be large).
-struct FileBytes {
-  std::unique_ptr<char[]> data;
-  std::size_t size = 0;
-  std::string_view view() const { return {data.get(), size}; }
-};
 
 // Larger files are refused rather than read (a clip of 60 min at 120 Hz is about 1 GB).
 inline constexpr std::uint64_t kDefaultMaxFileBytes = std::uint64_t{8} << 30;
@@ -57,11 +50,6 @@ class FileReader {
   std::intptr_t file_ = -1;  // native_file.h's File
   std::uint64_t size_ = 0, offset_ = 0;
 };
-
-// Reads the whole of a regular file into `out` through a FileReader (same refusals and
-// messages). Peak memory is the file's size; the BVH reader reads in pieces instead.
-bool read_whole_file(const std::filesystem::path& path, std::uint64_t max_bytes, FileBytes& out,
-                     std::string& error);
 
 // How TakeFile::create treats an existing path.
 enum class CreateMode : unsigned char {

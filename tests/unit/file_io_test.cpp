@@ -1,5 +1,5 @@
-// The platform file layer on real files: whole-file reads (bounds, non-regular files, a
-// file that shrinks while it is read) and take files (exclusive create, patch, sync, close).
+// The platform file layer on real files: FileReader (bounds, non-regular files, a file
+// that shrinks while it is read) and take files (exclusive create, patch, sync, close).
 #include <doctest/doctest.h>
 #ifndef _WIN32
 #include <signal.h>
@@ -42,29 +42,45 @@ void spit(const fs::path& p, const std::string& text) {
   out << text;
 }
 
+// The whole of a file through platform::FileReader, as the BVH reader opens and reads it.
+bool read_whole_file(const fs::path& path, std::uint64_t max_bytes, std::string& out,
+                     std::string& error) {
+  out.clear();
+  platform::FileReader reader;
+  if (!reader.open(path, max_bytes, error)) return false;
+  out.resize(static_cast<std::size_t>(reader.size()));
+  std::size_t got = 0;
+  if (!reader.read(out.data(), out.size(), got, error)) {
+    out.clear();
+    return false;
+  }
+  out.resize(got);
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("read_whole_file: a regular file whole, the size bound, a missing file") {
   const fs::path p = fresh("file_io_plain.txt");
   spit(p, "hello\nworld\n");
-  platform::FileBytes bytes;
+  std::string bytes;
   std::string error;
-  REQUIRE(platform::read_whole_file(p, 1024, bytes, error));
-  CHECK(bytes.view() == "hello\nworld\n");
-  CHECK_FALSE(platform::read_whole_file(p, 5, bytes, error));
+  REQUIRE(read_whole_file(p, 1024, bytes, error));
+  CHECK(bytes == "hello\nworld\n");
+  CHECK_FALSE(read_whole_file(p, 5, bytes, error));
   CHECK(error.find("larger than the 5-byte limit (12 bytes)") != std::string::npos);
-  CHECK_FALSE(platform::read_whole_file(p.string() + ".absent", 1024, bytes, error));
+  CHECK_FALSE(read_whole_file(p.string() + ".absent", 1024, bytes, error));
   CHECK(error.find("cannot open: No such file") == 0);
 }
 
 #ifdef _WIN32
 TEST_CASE("read_whole_file refuses the NUL device and a directory before reading (Windows)") {
-  platform::FileBytes bytes;
+  std::string bytes;
   std::string error;
-  CHECK_FALSE(platform::read_whole_file("NUL", platform::kDefaultMaxFileBytes, bytes, error));
+  CHECK_FALSE(read_whole_file("NUL", platform::kDefaultMaxFileBytes, bytes, error));
   CHECK(error == "is not a regular file (a character device)");
-  CHECK(bytes.size == 0);
-  CHECK_FALSE(platform::read_whole_file(test::output_dir(), 1 << 20, bytes, error));
+  CHECK(bytes.empty());
+  CHECK_FALSE(read_whole_file(test::output_dir(), 1 << 20, bytes, error));
   CHECK(error == "is a directory");
   try {
     read_bvh_file("NUL");
@@ -81,10 +97,10 @@ TEST_CASE("TakeFile and read_whole_file take UTF-8 names (Windows: the wide API)
   REQUIRE(take.create(p, platform::CreateMode::Exclusive));
   CHECK(take.write("abc", 3));
   CHECK(take.close());
-  platform::FileBytes bytes;
+  std::string bytes;
   std::string error;
-  REQUIRE(platform::read_whole_file(p, 16, bytes, error));
-  CHECK(bytes.view() == "abc");
+  REQUIRE(read_whole_file(p, 16, bytes, error));
+  CHECK(bytes == "abc");
   CHECK(fs::exists(p));
   CHECK_FALSE(take.create(p, platform::CreateMode::Exclusive));
   CHECK(take.error().find(reinterpret_cast<const char*>(u8"\u65e5\u672c.bvh: File exists")) !=
@@ -97,16 +113,16 @@ TEST_CASE("read_whole_file refuses /dev/zero, a pipe and a directory before read
 #ifdef _WIN32
   MOCAP_POSIX_ONLY("/dev/zero and mkfifo; the NUL device and a directory are tested above");
 #else
-  platform::FileBytes bytes;
+  std::string bytes;
   std::string error;
-  CHECK_FALSE(platform::read_whole_file("/dev/zero", platform::kDefaultMaxFileBytes, bytes, error));
+  CHECK_FALSE(read_whole_file("/dev/zero", platform::kDefaultMaxFileBytes, bytes, error));
   CHECK(error == "is not a regular file (a character device)");
-  CHECK(bytes.size == 0);
+  CHECK(bytes.empty());
   const fs::path fifo = fresh("file_io_fifo");
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  CHECK_FALSE(platform::read_whole_file(fifo, 1 << 20, bytes, error));  // no writer: no hang
+  CHECK_FALSE(read_whole_file(fifo, 1 << 20, bytes, error));  // no writer: no hang
   CHECK(error == "is not a regular file (a pipe)");
-  CHECK_FALSE(platform::read_whole_file(test::output_dir(), 1 << 20, bytes, error));
+  CHECK_FALSE(read_whole_file(test::output_dir(), 1 << 20, bytes, error));
   CHECK(error == "is a directory");
   // Through the BVH reader: a BvhError naming the file, no memory growth, no hang.
   try {
