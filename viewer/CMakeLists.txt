@@ -1,11 +1,22 @@
 # viewer/: OpenGL 3.3 rendering, cameras, ImGui panels, window and offscreen contexts.
-# Knows nothing of sockets.
+# Knows nothing of sockets. One library; its files are grouped by job:
+#   (top)     the Viewer's frame, the Scene it is handed, the docked layout, number text
+#   render/   render backends (window, offscreen), shader programs, meshes, the scene renderer,
+#             the avatars' drawing and labels
+#   camera/   the orbit camera and the rig that frames and follows the actor
+#   input/    the input queue (ImGui 1.86 has none) and picking
+#   panels/   the docked panels, one header and one source each
+#   dialogs/  the main menu, File > Open and File > Export
 add_library(mocap_viewer STATIC
-  render_backend.cpp scene.cpp scene_renderer.cpp orbit_camera.cpp picking.cpp
-  layout.cpp camera_rig.cpp avatar_layer.cpp labels.cpp gl_program.cpp solid_meshes.cpp
-  viewer.cpp viewer_input.cpp input_queue.cpp
-  panel_connection.cpp live_banner.cpp panel_settings.cpp bone_table.cpp panel_file.cpp panel_export.cpp panel_timeline.cpp
-  panel_curves.cpp number_format.cpp)
+  viewer.cpp viewer_input.cpp scene.cpp layout.cpp number_format.cpp
+  render/render_backend.cpp render/gl_program.cpp render/scene_renderer.cpp
+  render/solid_meshes.cpp render/avatar_layer.cpp render/labels.cpp
+  camera/orbit_camera.cpp camera/camera_rig.cpp
+  input/input_queue.cpp input/picking.cpp
+  panels/connection_panel.cpp panels/live_banner.cpp panels/settings_panel.cpp
+  panels/status_line.cpp panels/help_panel.cpp panels/bone_table.cpp
+  panels/timeline_panel.cpp panels/curves_panel.cpp
+  dialogs/file_menu.cpp dialogs/open_dialog.cpp dialogs/export_dialog.cpp)
 target_include_directories(mocap_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_viewer PUBLIC mocap_model mocap_analysis mocap_imgui mocap_glad glfw
                                    PkgConfig::OSMESA mocap_shaders PRIVATE mocap_warnings)

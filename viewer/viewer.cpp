@@ -1,6 +1,9 @@
 // Viewer: the per-frame sequence, input routing (ImGui first, then the camera), camera
 // presets and screenshots.
 #include "viewer/viewer.h"
+#include "viewer/panels/help_panel.h"
+#include "viewer/panels/live_banner.h"
+#include "viewer/panels/status_line.h"
 
 #include <glad/gl.h>
 // clang-format off

@@ -16,13 +16,18 @@
 #include <imgui.h>
 
 #include "stream/analysis/angle_history.h"
-#include "viewer/avatar_layer.h"
-#include "viewer/camera_rig.h"
+#include "viewer/render/avatar_layer.h"
+#include "viewer/camera/camera_rig.h"
 #include "viewer/layout.h"
-#include "viewer/panels.h"
-#include "viewer/render_backend.h"
+#include "viewer/dialogs/file_menu.h"
+#include "viewer/panels/bone_table.h"
+#include "viewer/panels/connection_panel.h"
+#include "viewer/panels/curves_panel.h"
+#include "viewer/panels/settings_panel.h"
+#include "viewer/panels/timeline_panel.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/scene.h"
-#include "viewer/scene_renderer.h"
+#include "viewer/render/scene_renderer.h"
 #include "viewer/viewer_types.h"
 
 namespace mocap::viewer {
@@ -88,7 +93,7 @@ class Viewer {
   const std::string& last_message() const { return message_; }
   // What an operator would see, in one line, for scripts that drive the window and wait on
   // it instead of sleeping: "focused=1 mouse=X,Y dialog=open typing=1 folder=... highlight=...
-  // panels=..." (app/viewer_window.cpp writes it to $MOCAP_TEST_STATE when it changes).
+  // panels=..." (app/programs/viewer_window.cpp writes it to $MOCAP_TEST_STATE when it changes).
   std::string ui_state() const;
 
  private:

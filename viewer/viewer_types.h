@@ -9,7 +9,7 @@
 
 #include "stream/model/euler.h"
 #include "stream/model/neuron_skeleton.h"
-#include "viewer/orbit_camera.h"
+#include "viewer/camera/orbit_camera.h"
 #include "viewer/scene.h"
 
 namespace mocap::viewer {
@@ -32,7 +32,7 @@ bool parse_panels(std::string_view list, PanelSet& out, std::string& error);
 std::string panels_to_list(const PanelSet& panels);
 
 // The viewer's input and view state. The options that set it (--order, --overlay, ...) are
-// rows of mocap-viewer's options table (app/viewer_options.h), which binds them to these
+// rows of mocap-viewer's options table (app/cli/viewer_options.h), which binds them to these
 // members: declared here, once, because viewer/ must not include app/.
 // A free camera asked for on the command line (--orbit), so that a view the user orbited
 // to is reproducible: the angles and distance, and the point the camera turns about
@@ -89,7 +89,7 @@ struct ConnectionView {
   std::string record_path;
   std::string takes_dir;  // where a take goes when "record to" is empty (as the user wrote it)
 
-  // Live details, filled by the app from the client's status (app/live_source.cpp).
+  // Live details, filled by the app from the client's status (app/session/live_source.cpp).
   std::string reason;                // the client's words: "connection refused", ...
   double retry_in_s = -1.0;          // Retrying: seconds to the next attempt
   double since_last_frame_s = -1.0;  // -1: no frame yet

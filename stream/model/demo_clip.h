@@ -1,7 +1,7 @@
 // The project's own demo motion: a procedural, seamlessly looping Neuron clip (relaxed
 // walk in place, breathing, head looking around, arm swing and a wave, every finger
 // curling in a wave with thumb opposition). `mocap-viewer --demo` streams it;
-// app/make_demo_clip.cpp writes it to assets/demo.bvh.
+// app/programs/make_demo_clip.cpp writes it to assets/demo.bvh.
 #pragma once
 #include "stream/model/neuron_skeleton.h"
 #include "stream/model/skeleton.h"

@@ -24,7 +24,7 @@
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
 #include "support/allocation_counter.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 // Every operator new in the process is counted (tests/support/counting_new.cpp), to check

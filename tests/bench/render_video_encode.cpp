@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "app/video_encode_thread.h"
-#include "app/video_encoder.h"
+#include "app/export/video_encode_thread.h"
+#include "app/export/video_encoder.h"
 #include "assets/embedded_assets.h"
 #include "stream/bvh/bvh_reader.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 namespace {

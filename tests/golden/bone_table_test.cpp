@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "app/playback_source.h"
+#include "app/session/playback_source.h"
 #include "generated_takes.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
@@ -23,7 +23,7 @@
 #include "stream/model/demo_clip.h"
 #include "test_support.h"
 #include "viewer/number_format.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 using namespace mocap;

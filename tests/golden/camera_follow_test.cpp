@@ -12,7 +12,7 @@
 #include "offscreen_viewer.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/demo_clip.h"
-#include "viewer/camera_rig.h"
+#include "viewer/camera/camera_rig.h"
 
 using namespace mocap;
 using namespace mocap::viewer;

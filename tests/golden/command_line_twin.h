@@ -1,6 +1,6 @@
 // The in-process twin of a `mocap-viewer --headless --screenshot` run: the same command line
 // parsed by the options table, the same Session (file, start options, --select, --trail) and
-// the same three frames as app/viewer_window.cpp's write_screenshot, so a golden test can
+// the same three frames as app/programs/viewer_window.cpp's write_screenshot, so a golden test can
 // check what the binary's image means through the twin's camera, text and labels (after
 // check_twin_agrees has shown that the two images are the same).
 #pragma once
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "app/session.h"
-#include "app/viewer_options.h"
+#include "app/session/session.h"
+#include "app/cli/viewer_options.h"
 #include "golden_semantics.h"
 
 namespace mocap::test {

@@ -1,4 +1,4 @@
-// Files the same from every entry point (app/session.h): the command line of a window, File >
+// Files the same from every entry point (app/session/session.h): the command line of a window, File >
 // Open, a recent file and a dropped file (those three are one request, open_path, read in the
 // background) all end in one place. A bad file shows its file:line:col error and keeps the
 // window; a file cut short gives the same warning from each and opens only when the user
@@ -12,7 +12,7 @@
 #include <string>
 #include <thread>
 
-#include "app/session.h"
+#include "app/session/session.h"
 #include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
 

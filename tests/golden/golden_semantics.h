@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "image_compare.h"
-#include "viewer/render_backend.h"
-#include "viewer/scene_renderer.h"
+#include "viewer/render/render_backend.h"
+#include "viewer/render/scene_renderer.h"
 #include "viewer/viewer.h"
 
 namespace mocap::test {

@@ -6,7 +6,7 @@
 
 #include <GLFW/glfw3.h>
 
-#include "viewer/input_queue.h"
+#include "viewer/input/input_queue.h"
 
 using mocap::viewer::InputQueue;
 

@@ -18,7 +18,7 @@
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "test_support.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 namespace {

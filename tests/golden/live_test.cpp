@@ -16,17 +16,17 @@
 #include <thread>
 #include <vector>
 
-#include "app/demo_source.h"
-#include "app/live_source.h"
-#include "app/session.h"
-#include "app/settings.h"
+#include "app/session/demo_source.h"
+#include "app/session/live_source.h"
+#include "app/session/session.h"
+#include "app/cli/settings.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
 #include "support/allocation_counter.h"
 #include "test_support.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 using namespace mocap;

@@ -8,7 +8,7 @@
 
 #include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 namespace mocap::test {

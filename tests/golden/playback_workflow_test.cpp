@@ -1,5 +1,5 @@
-// The file/playback workflow through the app-level code (app/playback_source.h,
-// app/settings.h) on real files and a real OSMesa viewer: the clock and
+// The file/playback workflow through the app-level code (app/session/playback_source.h,
+// app/cli/settings.h) on real files and a real OSMesa viewer: the clock and
 // interpolation as PlaybackSource drives avatar 0, a large file opened in the background
 // while frames keep rendering, CSV export as File > Export does it, the settings round trip
 // through load / apply / save, and the timeline and curves panels as golden images.
@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "app/playback_source.h"
-#include "app/settings.h"
+#include "app/session/playback_source.h"
+#include "app/cli/settings.h"
 #include "command_line_twin.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
@@ -24,7 +24,7 @@
 #include "stream/model/interpolation.h"
 #include "test_support.h"
 #include "viewer/frame_label.h"
-#include "viewer/render_backend.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 using namespace mocap;

@@ -5,9 +5,9 @@
 #include "offscreen_viewer.h"
 #include "stream/model/neuron_skeleton.h"
 #include "test_support.h"
-#include "viewer/orbit_camera.h"
-#include "viewer/picking.h"
-#include "viewer/render_backend.h"
+#include "viewer/camera/orbit_camera.h"
+#include "viewer/input/picking.h"
+#include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 using namespace mocap;

@@ -1,4 +1,4 @@
-// File > Export of a clip or a contact sheet from a window session (app/window_export.h): the
+// File > Export of a clip or a contact sheet from a window session (app/export/window_export.h): the
 // real Session asks the real mocap-viewer to run the headless export beside it. The output
 // is the headless command's, byte for byte, with the session's view options on it; Cancel
 // leaves neither the file nor its part file; a failure is reported in the window's state.
@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "app/session.h"
+#include "app/session/session.h"
 #include "test_support.h"
 
 using namespace mocap;

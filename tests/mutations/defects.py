@@ -58,12 +58,12 @@ DEFECTS = {
           "ji.sensor_id = bones[b].sensor_id ? bones[b].sensor_id + 1 : 0;")]),
     "table-units-wrong": (
         "the bone table's positions are divided by 100 in cm and shown raw in m",
-        [("viewer/bone_table.cpp",
+        [("viewer/panels/bone_table.cpp",
           "shape.position_factor = av.unit_scale / (metres ? 100.0f : 1.0f);",
           "shape.position_factor = av.unit_scale / (metres ? 1.0f : 100.0f);")]),
     "units-m-shown-for-cm": (
         "the bone table shows metres when centimetres are asked (--units m for cm)",
-        [("viewer/bone_table.cpp",
+        [("viewer/panels/bone_table.cpp",
           "const bool metres = settings.units == Units::Metres;",
           "const bool metres = true;")]),
     "finger-2-degrees": (

@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "app/demo_source.h"
-#include "app/live_source.h"
-#include "app/playback_source.h"
+#include "app/session/demo_source.h"
+#include "app/session/live_source.h"
+#include "app/session/playback_source.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/model/demo_clip.h"

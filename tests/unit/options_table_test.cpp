@@ -1,4 +1,4 @@
-// The options table (app/viewer_options.h): every row is complete and unique, every allowed
+// The options table (app/cli/viewer_options.h): every row is complete and unique, every allowed
 // value survives set -> get, a bad value is refused and changes nothing, and the command
 // line fills the same storage as set_option.
 #include <doctest/doctest.h>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/viewer_options.h"
+#include "app/cli/viewer_options.h"
 
 using mocap::app::ViewerOptions;
 namespace app = mocap::app;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "app/settings.h"
+#include "app/cli/settings.h"
 #include "test_support.h"
 
 using namespace mocap;

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "app/settings.h"
+#include "app/cli/settings.h"
 #include "stream/net/recorder.h"
 #include "test_support.h"
 

@@ -4,10 +4,10 @@
 #include <cstring>
 #include <thread>
 
-#include "app/contact_sheet.h"
-#include "app/gif_palette.h"
-#include "app/video_encode_thread.h"
-#include "app/video_encoder.h"
+#include "app/export/contact_sheet.h"
+#include "app/export/gif_palette.h"
+#include "app/export/video_encode_thread.h"
+#include "app/export/video_encoder.h"
 #include "test_support.h"
 #include "video_decode.h"
 
