@@ -4,7 +4,10 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <iostream>
 #include <sstream>
+
+#include "app/cli/exit_codes.h"
 
 namespace mocap::app {
 namespace {
@@ -71,6 +74,8 @@ std::string man_page(const CommandDoc& doc, std::string_view version) {
       m << head << "\n";
     }
     m << roff(o.help);
+    if (!o.range.empty() && o.help.find(o.range) == std::string::npos)
+      m << " (" << roff(o.range) << ")";
     std::string choices;
     for (const std::string& c : o.choices) join(choices, "|", c);
     if (!choices.empty() && o.help.find(choices) == std::string::npos)
@@ -82,6 +87,8 @@ std::string man_page(const CommandDoc& doc, std::string_view version) {
     for (const auto& [command, what] : doc.examples)
       m << ".TP\n.B " << roff(command) << "\n" << roff(what) << "\n";
   }
+  m << ".SH EXIT STATUS\n";
+  for (const ExitCode& e : kExitCodes) m << ".TP\n.B " << e.code << "\n" << roff(e.meaning) << "\n";
   if (!doc.files.empty()) m << ".SH FILES\n" << roff(doc.files) << "\n";
   return m.str();
 }
@@ -160,11 +167,18 @@ std::vector<DocOption> doc_options_of(const CLI::App& cli) {
 bool print_docs_if_asked(int argc, char** argv, const CommandDoc& doc) {
   if (argc != 2) return false;
   const std::string_view arg = argv[1];
-  if (arg != "--print-man-page" && arg != "--print-bash-completion") return false;
-  const std::string text =
-      arg == "--print-man-page" ? man_page(doc, MOCAP_VERSION) : bash_completion(doc);
+  if (arg != "--print-man-page" && arg != "--print-bash-completion" && arg != "--print-exit-codes")
+    return false;
+  const std::string text = arg == "--print-man-page"          ? man_page(doc, MOCAP_VERSION)
+                           : arg == "--print-bash-completion" ? bash_completion(doc)
+                                                              : exit_codes_list();
   std::fwrite(text.data(), 1, text.size(), stdout);
   return true;
+}
+
+int parse_error_exit(const CLI::App& cli, const CLI::Error& e) {
+  const int code = cli.exit(e, std::cout, std::cerr);  // --help or CLI11's one-line message
+  return code == 0 ? kExitDone : kExitUsage;
 }
 
 }  // namespace mocap::app

@@ -11,7 +11,8 @@
 
 namespace CLI {
 class App;
-}
+class Error;
+}  // namespace CLI
 
 namespace mocap::app {
 
@@ -22,6 +23,7 @@ struct DocOption {
   std::string help;
   std::vector<std::string> choices;  // the words a value may be (completed as such)
   bool takes_path = false;           // the value is a file name (completed as one)
+  std::string range;                 // "0.1..4" for a number with bounds
 };
 
 struct CommandDoc {
@@ -45,8 +47,13 @@ std::vector<DocOption> doc_options_of(const CLI::App& cli);
 // True when a help text or value name speaks of a file ("OUT.png", "FILE", "PATH", ".bvh").
 bool mentions_path(std::string_view help, std::string_view value);
 
-// When the only argument is --print-man-page or --print-bash-completion: prints it, true.
+// When the only argument is --print-man-page, --print-bash-completion or --print-exit-codes
+// (app/cli/exit_codes.h): prints it, true.
 bool print_docs_if_asked(int argc, char** argv, const CommandDoc& doc);
+
+// A failed cli.parse(): prints --help, or CLI11's one-line message, and returns the exit
+// code (0 for --help, bad usage otherwise; CLI11's own codes are not the programs').
+int parse_error_exit(const CLI::App& cli, const CLI::Error& e);
 
 // The two programs' pages (app/cli/viewer_docs.cpp, app/cli/program_docs.cpp).
 CommandDoc viewer_command_doc(const CLI::App& cli);

@@ -1,6 +1,6 @@
 // The values of the options table as text (app/cli/viewer_options.h): one word table per enum
 // (its only string <-> enum mapping), parse_value/format_value per type, and the codecs of
-// the CUSTOM rows. Included by viewer_options.cpp only.
+// the CUSTOM rows. Included by the table's own sources (viewer_options.cpp, viewer_docs.cpp).
 #pragma once
 #include <algorithm>
 #include <charconv>

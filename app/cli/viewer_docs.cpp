@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/command_docs.h"
+#include "app/cli/option_values.h"
 #include "app/cli/viewer_options.h"
 
 namespace mocap::app {
@@ -14,7 +15,10 @@ std::vector<DocOption> doc_options_of_table() {
   for (const OptionInfo& row : option_table()) {
     if (!row.on_command_line()) continue;  // settings.ini only
     DocOption d;
-    d.help = row.help;
+    d.help = option_help(row);
+    if (row.min)
+      d.range =
+          option_values::format_double(*row.min) + ".." + option_values::format_double(*row.max);
     if (row.positional) {
       d.positional = row.name;
       d.takes_path = true;
@@ -28,7 +32,7 @@ std::vector<DocOption> doc_options_of_table() {
     }
     out.push_back(std::move(d));
   }
-  out.push_back({{"-h", "--help"}, "", "", "print the options and exit", {}, false});
+  out.push_back({{"-h", "--help"}, "", "", "print the options and exit", {}, false, ""});
   return out;
 }
 
@@ -45,8 +49,7 @@ CommandDoc viewer_command_doc(const CLI::App&) {
       "losslessly to .bvh and plays any .bvh file.\n\n"
       "Every setting is also an option, so a screenshot, a clip or a contact sheet is "
       "reproducible from one command line; --headless renders them through OSMesa without a "
-      "display. Exit status: 0 on success, 1 when a file or the connection fails, 2 for bad "
-      "options, 130 when interrupted (an export then leaves no file).";
+      "display.";
   d.options = doc_options_of_table();
   d.examples = {
       {"mocap-viewer --demo", "the built-in sender streams the demo clip over loopback TCP"},

@@ -65,6 +65,12 @@ OptionInfo make_info(std::string flags, std::string ini_key, std::string_view do
       info.excludes = value;
     } else if (key == "expect") {
       info.expect = value;
+    } else if (key == "export") {
+      info.exported = true;
+    } else if (key == "mode") {
+      info.mode_default = true;
+    } else if (key == "nodefault") {
+      info.no_default = true;
     }
   }
   return info;
@@ -169,6 +175,19 @@ std::optional<std::string> check_domain(const OptionInfo& r, std::string_view te
   return std::string(text);
 }
 
+// "(default X)" for a row, or empty: none for a positional, a flag that is off, or a value
+// outside the domain (0 for "not given", as --fps and --every have).
+std::string default_phrase(const OptionInfo& r, const RowOps& ops, const ViewerOptions& defaults) {
+  if (r.positional || r.no_default) return {};
+  if (r.mode_default) return "(default " + mode_default(r.name) + ")";
+  const std::string value = ops.get(defaults);
+  if (r.flag)
+    return r.negation.empty() ? ""
+                              : "(default " + (value == "true" ? r.long_flag : r.negation) + ")";
+  if (value.empty() || !check_domain(r, value)) return {};
+  return "(default " + value + ")";
+}
+
 // CLI11 declarations. The value lands in the row's storage; a value CLI11 parses itself
 // (bool, int, double, string) binds to the member directly, anything else goes through
 // the row's text codec.
@@ -181,7 +200,7 @@ CLI::Option* add_text_option(CLI::App& cli, const OptionInfo& r, const RowOps& o
         if (!canonical || !ops.set(o, *canonical))
           throw CLI::ValidationError(r.long_flag, "expected " + domain_text(r));
       },
-      r.help);
+      option_help(r));
   if (!r.choices.empty()) {
     if (r.ignore_case)
       opt->check(CLI::IsMember(r.choices, CLI::ignore_case));
@@ -195,10 +214,10 @@ template <class T>
 CLI::Option* add_typed_option(CLI::App& cli, const OptionInfo& r, const RowOps& ops,
                               ViewerOptions& o, T& storage) {
   if constexpr (std::is_same_v<T, bool>) {
-    return cli.add_flag(r.flags, storage, r.help);
+    return cli.add_flag(r.flags, storage, option_help(r));
   } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double> ||
                        std::is_same_v<T, std::string>) {
-    CLI::Option* opt = cli.add_option(r.flags, storage, r.help);
+    CLI::Option* opt = cli.add_option(r.flags, storage, option_help(r));
     if (!r.implicit_value.empty()) opt->expected(0, 1)->default_str(r.implicit_value);
     if constexpr (!std::is_same_v<T, std::string>) {
       if (r.min) opt->check(CLI::Range(static_cast<T>(*r.min), static_cast<T>(*r.max)));
@@ -215,6 +234,30 @@ CLI::Option* add_typed_option(CLI::App& cli, const OptionInfo& r, const RowOps& 
 
 const std::vector<OptionInfo>& option_table() {
   return table().info;
+}
+
+std::string option_help(const OptionInfo& row, const ViewerOptions& defaults) {
+  const Table& t = table();
+  const auto i = static_cast<std::size_t>(&row - t.info.data());
+  const std::string phrase = i < t.info.size() ? default_phrase(row, t.ops[i], defaults) : "";
+  return phrase.empty() ? row.help : row.help + " " + phrase;
+}
+
+std::string default_panels(const ViewerOptions& o) {
+  if (o.renders_to_file()) return "none";  // a clean image
+  return std::string(kWindowPanels) + (o.width >= kBonesPanelMinWidth ? ",bones" : "");
+}
+
+std::string mode_default(std::string_view name) {
+  if (name == "panels")
+    return "none when rendering to a file; in a window " + std::string(kWindowPanels) +
+           ", and bones from " + std::to_string(kBonesPanelMinWidth) + " px wide";
+  if (name == "size")
+    return get_option(ViewerOptions{}, "size").value_or("") + "; a --contact-sheet tile " +
+           std::to_string(kContactSheetTileWidth) + "x" + std::to_string(kContactSheetTileHeight);
+  if (name == "play") return "in a window";
+  if (name == "pause") return "when rendering to a file";
+  return {};
 }
 
 const OptionInfo* find_option(std::string_view name) {

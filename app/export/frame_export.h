@@ -30,11 +30,11 @@ struct FrameExportSession {
 inline bool wants_frame_export(const ViewerOptions& o) {
   return !o.video.empty() || !o.contact_sheet.empty();
 }
-// Option defaults of these outputs, before the view is built: a contact sheet's tiles are
-// 320x180 unless --size says otherwise.
+// Option defaults of these outputs, before the view is built: a contact sheet's tile size
+// (kContactSheetTileWidth) unless --size says otherwise.
 void apply_frame_export_defaults(ViewerOptions& o);
-// Runs the export; returns the exit code (0, 1 on a failure, 2 on bad options, 130 when
-// interrupted: then no output file is left).
+// Runs the export; returns the exit code (app/cli/exit_codes.h; interrupted: then no output
+// file is left).
 int run_frame_export(const ViewerOptions& o, FrameExportSession session);
 
 // The pieces, one file each.
@@ -43,8 +43,8 @@ int export_live_video(const ViewerOptions& o, FrameExportSession& s);
 int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s);
 
 class VideoEncodeThread;
-// The end of a clip, the same for a file and a live stream: an interrupt drops it (130), an
-// encoder error is said (1); 0 when the clip is written.
+// The end of a clip, the same for a file and a live stream: an interrupt drops it, an
+// encoder error is said; the exit code (done when the clip is written).
 int finish_clip(VideoEncodeThread& encoder, const std::string& path);
 
 }  // namespace mocap::app

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/cli/exit_codes.h"
 #include "app/export/contact_sheet.h"
 #include "app/export/frame_export.h"
-#include "stream/platform/interrupt.h"
-#include "app/session/live_source.h"
-#include "app/session/playback_source.h"
 #include "app/export/progress_bar.h"
 #include "app/export/video_encode_thread.h"
+#include "app/session/live_source.h"
+#include "app/session/playback_source.h"
+#include "stream/platform/interrupt.h"
 #include "viewer/viewer.h"
 
 extern "C" {
@@ -45,8 +46,8 @@ FrameRate rate_of(double fps) {
 
 void apply_frame_export_defaults(ViewerOptions& o) {
   if (!o.contact_sheet.empty() && !o.was_given("size")) {
-    o.width = 320;
-    o.height = 180;
+    o.width = kContactSheetTileWidth;
+    o.height = kContactSheetTileHeight;
   }
 }
 
@@ -122,8 +123,8 @@ int export_file_video(const ViewerOptions& o, FrameExportSession& s) {
 int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s) {
   PlaybackClock& clock = s.playback.clock();
   clock.pause();
-  const std::vector<std::size_t> frames = contact_sheet_frames(
-      clock.in_frame(), clock.out_frame(), o.every, o.every > 0 ? 0 : (o.count > 0 ? o.count : 12));
+  const std::vector<std::size_t> frames =
+      contact_sheet_frames(clock.in_frame(), clock.out_frame(), o.every, o.every > 0 ? 0 : o.count);
   ContactSheet sheet(static_cast<int>(frames.size()), o.width, o.height);
   std::vector<unsigned char> rgba;
   glm::ivec2 size;
@@ -133,7 +134,7 @@ int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s) {
     if (platform::interrupted()) {
       progress.finish();
       std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", o.contact_sheet.c_str());
-      return 130;
+      return kExitInterrupted;
     }
     show_position(s, static_cast<double>(frames[k]), true);
     // As a screenshot: three frames, the third read (ImGui settles on the second).
@@ -157,7 +158,7 @@ int finish_clip(VideoEncodeThread& encoder, const std::string& path) {
   if (platform::interrupted()) {
     encoder.abort();
     std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", path.c_str());
-    return 130;
+    return kExitInterrupted;
   }
   std::string error;
   if (!encoder.finish(error)) {

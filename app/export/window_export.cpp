@@ -1,6 +1,8 @@
 // The window's export child (see window_export.h): its command line, the process, its pipe.
 #include "app/export/window_export.h"
 
+#include "app/cli/exit_codes.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -29,14 +31,13 @@ std::vector<std::string> export_arguments(const ViewerOptions& base,
   o.trail_seconds = scene.trail.trail.length();
   std::vector<std::string> args = {
       "--headless", request.contact_sheet ? "--contact-sheet" : "--video", request.path};
-  // The view options by their rows, so a value is spelled as the command line takes it.
-  for (const char* name :
-       {"camera", "camera-facing", "overlay", "overlay-parts", "order", "variant", "units",
-        "file-units", "decimals", "avatars", "interp", "speed", "trail-seconds"})
-    if (const std::optional<std::string> v = get_option(o, name)) {
-      args.push_back(std::string("--") + name);
-      args.push_back(*v);
-    }
+  // The rows marked "export", so a value is spelled as the command line takes it.
+  for (const OptionInfo& row : option_table())
+    if (row.exported)
+      if (const std::optional<std::string> v = get_option(o, row.name)) {
+        args.push_back(row.long_flag);
+        args.push_back(*v);
+      }
   args.insert(args.end(),
               {"--size", std::to_string(request.width) + "x" + std::to_string(request.height)});
   args.insert(args.end(), {"--panels", request.panels ? viewer::panels_to_list(view.panels)
@@ -194,7 +195,7 @@ void WindowExport::finish(int status, viewer::ExportView& job, std::string& done
   if (code == 0) {
     job.progress = 1.0f;
     done_message = wrote_.empty() ? "wrote " + job.output : wrote_;
-  } else if (cancelled_ || code == 130) {
+  } else if (cancelled_ || code == kExitInterrupted) {
     done_message = "export cancelled: " + job.output + " not written";
   } else {
     job.error = "Export of " + job.output + " failed: " +

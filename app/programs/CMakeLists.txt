@@ -4,7 +4,7 @@
 #   mocap-stream-sim      a sender emulator that speaks the wire as Axis Neuron does
 #   mocap-make-demo-clip  writes the procedural demo clip checked in as assets/demo.bvh
 add_executable(mocap-viewer viewer_main.cpp viewer_info.cpp viewer_export.cpp viewer_record.cpp
-                            viewer_window.cpp ../cli/viewer_docs.cpp)
+                            viewer_window.cpp)
 target_include_directories(mocap-viewer PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap-viewer PRIVATE mocap_stream mocap_app_demo mocap_app_options mocap_docs
                                            mocap_warnings)

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "app/cli/command_docs.h"
+#include "app/cli/exit_codes.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/net/stream_server.h"
 #include "stream/platform/file_io.h"
@@ -79,7 +80,7 @@ int serve(mocap::Clip clip, const mocap::ServerOptions& o, const std::string& fo
     server.start();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mocap-stream-sim: %s\n", e.what());
-    return 1;
+    return mocap::app::kExitFailed;
   }
   if (o.tcp)
     std::printf("listening on %s:%u (tcp), ", o.bind.c_str(), static_cast<unsigned>(server.port()));
@@ -96,7 +97,7 @@ int serve(mocap::Clip clip, const mocap::ServerOptions& o, const std::string& fo
   const std::uint64_t sent = server.frames_sent();
   server.stop();
   std::printf("sent %llu frames per avatar\n", static_cast<unsigned long long>(sent));
-  return 0;
+  return mocap::app::kExitDone;  // a signal is how a looping server is meant to stop
 }
 
 }  // namespace
@@ -108,11 +109,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"mocap-stream-sim: serve a .bvh clip as a Perception Neuron (Axis Neuron) stream"};
   cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   add_options(cli, c);
-  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::sim_command_doc(cli))) return 0;
+  cli.footer(mocap::app::exit_status_help());
+  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::sim_command_doc(cli)))
+    return mocap::app::kExitDone;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    return mocap::app::parse_error_exit(cli, e);
   }
   mocap::ServerOptions& o = c.server;
   o.format = c.format == "binary"       ? mocap::WireFormat::BinaryCurrent
@@ -120,7 +123,7 @@ int main(int argc, char** argv) {
                                         : mocap::WireFormat::Text;
   if (!c.udp.empty() && !parse_udp_target(c.udp, o)) {
     std::fprintf(stderr, "mocap-stream-sim: --udp expects HOST:PORT, got '%s'\n", c.udp.c_str());
-    return 2;
+    return mocap::app::kExitUsage;
   }
   o.log = [](const std::string& line) {
     std::printf("%s\n", line.c_str());
@@ -131,7 +134,7 @@ int main(int argc, char** argv) {
     clip = mocap::read_bvh_file(mocap::platform::utf8_path(c.file), mocap::BvhReadOptions{});
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mocap-stream-sim: %s\n", e.what());
-    return 1;
+    return mocap::app::kExitFailed;
   }
   return serve(std::move(clip), o, c.format);
 }

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli/command_docs.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/viewer_options.h"
 #include "stream/platform/process.h"
 
@@ -14,11 +15,13 @@ int main(int argc, char** argv) {
   CLI::App cli{"mocap-viewer: live Perception Neuron viewer and BVH player"};
   cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   mocap::app::add_command_line(cli, o);
-  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::viewer_command_doc(cli))) return 0;
+  cli.footer(mocap::app::exit_status_help());
+  if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::viewer_command_doc(cli)))
+    return mocap::app::kExitDone;
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+    return mocap::app::parse_error_exit(cli, e);
   }
   mocap::app::finish_command_line(cli, o);
 

@@ -1,6 +1,6 @@
 // mocap-viewer --headless --connect HOST:PORT [--record OUT.bvh] [--duration S]: receives
 // (and records every avatar) without a window, then prints what arrived and one line per
-// take file. Exit 0 only if every take was written, closed and holds a frame.
+// take file. Done only if a frame arrived and every take was written, closed and holds one.
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -9,14 +9,15 @@
 #include <string>
 #include <thread>
 
-#include "app/session/demo_source.h"
-#include "stream/platform/interrupt.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/viewer_options.h"
+#include "app/session/demo_source.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/net/stream_client.h"
 #include "stream/net/stream_server.h"
 #include "stream/platform/file_io.h"
+#include "stream/platform/interrupt.h"
 
 namespace mocap::app {
 
@@ -156,7 +157,7 @@ int run_headless_record(const ViewerOptions& o) {
     if (!parsed) {
       std::fprintf(stderr, "mocap-viewer: --connect expects HOST:PORT, got '%s'\n",
                    o.connect.c_str());
-      return 2;
+      return kExitUsage;
     }
     config = *parsed;
   }
@@ -174,14 +175,14 @@ int run_headless_record(const ViewerOptions& o) {
       request.generic_header = std::move(clip.skeleton);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: %s\n", e.what());
-      return 1;
+      return kExitFailed;
     }
   }
   if (!o.record.empty()) {
     // Refused before connecting: an existing take, a missing folder.
     if (const std::string why = Recorder::refusal(request); !why.empty()) {
       std::fprintf(stderr, "mocap-viewer: %s\n", why.c_str());
-      return 1;
+      return kExitFailed;
     }
   }
 
@@ -191,7 +192,7 @@ int run_headless_record(const ViewerOptions& o) {
       demo = start_demo_server(o.demo_avatars);  // the embedded demo clip, looping
     } catch (const std::exception& e) {
       std::fprintf(stderr, "mocap-viewer: cannot start the demo sender: %s\n", e.what());
-      return 1;
+      return kExitFailed;
     }
     config.host = "127.0.0.1";
     config.port = demo->port();
@@ -213,7 +214,8 @@ int run_headless_record(const ViewerOptions& o) {
                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                             std::chrono::duration<double>(o.duration));
   Progress progress;
-  while (!platform::interrupted() && (o.duration <= 0.0 || std::chrono::steady_clock::now() < deadline)) {
+  while (!platform::interrupted() &&
+         (o.duration <= 0.0 || std::chrono::steady_clock::now() < deadline)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     progress.report(client.status());
   }
@@ -223,7 +225,12 @@ int run_headless_record(const ViewerOptions& o) {
   print_summary(final_status);
   const bool ok = o.record.empty() || print_takes(final_status.recorder);
   std::fflush(stdout);
-  return ok ? 0 : 1;
+  if (final_status.total_frames == 0) {
+    std::fprintf(stderr, "mocap-viewer: no frame arrived from %s:%u\n", config.host.c_str(),
+                 static_cast<unsigned>(config.port));
+    return kExitFailed;
+  }
+  return ok ? kExitDone : kExitFailed;
 }
 
 }  // namespace mocap::app

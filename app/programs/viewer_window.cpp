@@ -7,6 +7,8 @@
 
 #ifndef MOCAP_HAVE_VIEWER
 #include <cstdio>
+
+#include "app/cli/exit_codes.h"
 namespace mocap::app {
 int run_viewer(const ViewerOptions&) {
   std::fputs(
@@ -14,7 +16,7 @@ int run_viewer(const ViewerOptions&) {
       "--export-positions, --export-angles and --connect HOST:PORT --record OUT.bvh "
       "--headless [--duration S]\n",
       stderr);
-  return 2;
+  return kExitUsage;
 }
 }  // namespace mocap::app
 #else
@@ -28,25 +30,18 @@ int run_viewer(const ViewerOptions&) {
 #include <string>
 #include <thread>
 
+#include "app/cli/settings.h"
 #include "app/export/frame_export.h"
 #include "app/session/session.h"
-#include "app/cli/settings.h"
 #include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
 namespace mocap::app {
 namespace {
 
-// The panels a run starts with: --panels (or settings.ini), else none in a screenshot (a
-// clean image); in a window see below.
+// The panels a run starts with: --panels (or settings.ini), else default_panels().
 bool start_panels(const ViewerOptions& o, viewer::PanelSet& panels, std::string& error) {
-  // In a window narrower than 1600 px the bone table would leave the 3D view too little
-  // room beside the left column: it starts closed there (B, or View > Bones, opens it).
-  const std::string window_panels =
-      std::string("connection,settings,status,timeline,menu") + (o.width >= 1600 ? ",bones" : "");
-  const std::string list = !o.panels.empty()     ? o.panels
-                           : o.renders_to_file() ? std::string("none")
-                                                 : window_panels;
+  const std::string list = !o.panels.empty() ? o.panels : default_panels(o);
   if (!viewer::parse_panels(list, panels, error)) {
     error = "--panels: " + error;
     return false;

@@ -1,6 +1,6 @@
 #!/bin/sh
-# Every line of help.txt (mocap-viewer --help before the options table) is still in the
-# help: every flag, value name, domain and text. New options may add lines.
+# Every line of help.txt (mocap-viewer's --help: every flag, value name, domain, default and
+# text) is still in the help. New options may add lines; a changed wording changes help.txt.
 viewer=$1
 here=$(dirname "$0")
 actual=$("$viewer" --help | sed 's|^Usage: .*mocap-viewer |Usage: mocap-viewer |') || exit 1

@@ -1,11 +1,14 @@
 // The two programs end to end: mocap-stream-sim serves a file, mocap-viewer --headless
-// --record records it; the recording is read back and compared with the file.
+// --record records it; the recording is read back and compared with the file. Exit codes
+// are read from the program's own table (--print-exit-codes), never typed here.
 #include <doctest/doctest.h>
 
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <string>
 
 #include "child_process.h"
@@ -31,6 +34,21 @@ bool have_programs() {
   if (fs::exists(program("mocap-stream-sim")) && fs::exists(program("mocap-viewer"))) return true;
   MESSAGE("SKIPPED: mocap-stream-sim / mocap-viewer not built in " << app_dir().string());
   return false;
+}
+
+// The exit code of `name` ("done", "failed", ...) in the program's table; -1 if absent.
+int exit_code(const std::string& name) {
+  static const std::map<std::string, int> codes = [] {
+    std::map<std::string, int> table;
+    int rc = -1;
+    std::istringstream lines(
+        mocap::test::run_command(program("mocap-viewer") + " --print-exit-codes", rc));
+    int code = 0;
+    for (std::string word; lines >> code >> word;) table[word] = code;
+    return table;
+  }();
+  const auto it = codes.find(name);
+  return it == codes.end() ? -1 : it->second;
 }
 
 }  // namespace
@@ -62,7 +80,7 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
             " --record " + out_path.string() + " --duration 1.5 2>&1",
         code);
     CAPTURE(out);
-    CHECK(code == 0);
+    CHECK(code == exit_code("done"));
     CHECK(out.find("recorded 400 frames") != std::string::npos);
     CHECK(out.find("bad frames: 0") != std::string::npos);
     std::string sim_log;
@@ -81,15 +99,21 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
   }
 }
 
-TEST_CASE("mocap-viewer --headless with nobody sending keeps trying and exits 0") {
+TEST_CASE("mocap-viewer --headless with nobody sending keeps trying, then fails in one line") {
   if (!have_programs()) return;
+  REQUIRE(exit_code("done") == 0);  // the table is there, and 0 is success as a shell sees it
+  REQUIRE(exit_code("failed") > 0);
   int code = -1;
-  const std::string out = mocap::test::run_command(
-      program("mocap-viewer") + " --headless --connect 127.0.0.1:1 --duration 0.6 2>&1", code);
+  const std::string command = program("mocap-viewer") + " --headless --connect 127.0.0.1:1";
+  const std::string out = mocap::test::run_command(command + " --duration 0.6 2>&1", code);
   CAPTURE(out);
-  CHECK(code == 0);
+  CHECK(code == exit_code("failed"));
   CHECK(out.find("retrying") != std::string::npos);
   CHECK(out.find("received 0 frames") != std::string::npos);
+  // The last line, on stderr after the summary on stdout, says why in one line.
+  REQUIRE(out.size() > 1);
+  const std::size_t last = out.rfind('\n', out.size() - 2);
+  CHECK(out.substr(last + 1) == "mocap-viewer: no frame arrived from 127.0.0.1:1\n");
 }
 
 TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per take") {
@@ -107,7 +131,7 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
                                    take.string() + " --duration 1.5 2>&1",
                                code);
   CAPTURE(out);
-  CHECK(code == 0);
+  CHECK(code == exit_code("done"));
   std::size_t recorded = 0;
   for (const char* name : {"take.bvh", "take.avatar1.bvh", "take.avatar2.bvh"}) {
     CAPTURE(name);
@@ -134,7 +158,7 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   // The same name again: refused before connecting, the take untouched; exit 1.
   out = mocap::test::run_command(
       viewer + " --headless --demo --record " + take.string() + " --duration 0.5 2>&1", code);
-  CHECK(code == 1);
+  CHECK(code == exit_code("failed"));
   CHECK(out.find("exists; a take is never overwritten") != std::string::npos);
   CHECK(read_bvh_file(take).frame_count > 10);
   CHECK(head_of_take() == before);
@@ -142,13 +166,13 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   out = mocap::test::run_command(
       viewer + " --headless --demo --overwrite --record " + take.string() + " --duration 0.5 2>&1",
       code);
-  CHECK(code == 0);
+  CHECK(code == exit_code("done"));
 
   // A folder that does not exist: exit 1, said why.
   out = mocap::test::run_command(viewer + " --headless --demo --record " +
                                      (dir / "nope" / "t.bvh").string() + " --duration 0.3 2>&1",
                                  code);
-  CHECK(code == 1);
+  CHECK(code == exit_code("failed"));
   CHECK(out.find("does not exist") != std::string::npos);
 
   // Nobody sends: no valid frame, no file, no "recorded" line; exit 1.
@@ -156,7 +180,7 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   out = mocap::test::run_command(viewer + " --headless --connect 127.0.0.1:1 --record " +
                                      none.string() + " --duration 0.5 2>&1",
                                  code);
-  CHECK(code == 1);
+  CHECK(code == exit_code("failed"));
   CHECK(out.find("no valid frame arrived; no file written") != std::string::npos);
   CHECK(out.find("recorded ") == std::string::npos);
   CHECK_FALSE(fs::exists(none));

@@ -1,6 +1,7 @@
 // The options table (app/cli/viewer_options.h): every row is complete and unique, every allowed
-// value survives set -> get, a bad value is refused and changes nothing, and the command
-// line fills the same storage as set_option.
+// value survives set -> get, a bad value is refused and changes nothing, the command line
+// fills the same storage as set_option, and --help, the man page and the completion take
+// each row's default and words from the row.
 #include <doctest/doctest.h>
 
 #include <CLI/CLI.hpp>
@@ -8,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/command_docs.h"
+#include "app/cli/exit_codes.h"
 #include "app/cli/viewer_options.h"
 
 using mocap::app::ViewerOptions;
@@ -118,4 +121,126 @@ TEST_CASE("options table: the command line lands in the same storage") {
   CHECK_FALSE(o.was_given("speed"));
   CHECK(app::get_option(o, "overlay-parts") == "body");
   CHECK(app::get_option(o, "camera") == "follow");
+}
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// --help as the program prints it, and its man page, from the same table.
+struct Docs {
+  ViewerOptions options;
+  CLI::App cli;
+  std::string help, man, completion;
+  Docs() {
+    app::add_command_line(cli, options);
+    cli.footer(app::exit_status_help());
+    help = cli.help();
+    man = app::man_page(app::viewer_command_doc(cli), "0");
+    completion = app::bash_completion(app::viewer_command_doc(cli));
+  }
+};
+
+}  // namespace
+
+TEST_CASE("options table: no help text types a default or a list of the row's words") {
+  for (const app::OptionInfo& r : app::option_table()) {
+    CAPTURE(r.name);
+    CHECK_FALSE(has(r.help, "default"));
+    if (r.choices.size() > 1) {
+      std::string words;
+      for (const std::string& c : r.choices) words += (words.empty() ? "" : "|") + c;
+      CHECK_FALSE(has(r.help, words));
+      CHECK_FALSE(has(r.help, r.choices[0] + "|" + r.choices[1]));
+    }
+  }
+}
+
+TEST_CASE("options table: a row's default is in --help and the man page, read from the row") {
+  const Docs d;
+  // A FIELD row, a BOUND row (viewer::ViewerSettings' default), a CUSTOM row, a negatable flag.
+  for (const char* row : {"health-jump-dps", "order", "camera", "overlay", "loop", "count"}) {
+    CAPTURE(row);
+    const app::OptionInfo& r = *app::find_option(row);
+    const std::string help = app::option_help(r);
+    CHECK(help != r.help);
+    CHECK(has(d.help, help));
+    std::string roff;  // the man page escapes '-'
+    for (char c : help) roff += c == '-' ? std::string("\\-") : std::string(1, c);
+    CHECK(has(d.man, roff));
+  }
+  CHECK(has(d.help, "jumped (default 1500)"));
+  CHECK(has(d.help, "rotation order of the live stream (default YXZ)"));
+  CHECK(has(d.help, "(default --loop)"));
+  CHECK(has(d.help, "(default front)"));
+  // No default shown where the default means "not given".
+  CHECK(app::option_help(*app::find_option("fps")) == app::find_option("fps")->help);
+  CHECK(app::option_help(*app::find_option("duration")) == app::find_option("duration")->help);
+  CHECK(app::option_help(*app::find_option("record")) == app::find_option("record")->help);
+  // Words: CLI11 shows them in --help, the man page and the completion from the row.
+  CHECK(has(d.help, "TEXT:{side-by-side,in-place}"));
+  CHECK(has(d.man, "(side\\-by\\-side|in\\-place)"));
+  CHECK(has(d.completion, "compgen -W \"side-by-side in-place\""));
+  CHECK(has(d.man, "(0.1..4)"));  // --speed's range
+}
+
+TEST_CASE("options table: changing a row's default changes its help") {
+  ViewerOptions changed;
+  changed.health_jump_dps = 900;
+  changed.view.order = mocap::EulerOrder::ZXY;
+  changed.view.avatars_side_by_side = false;
+  changed.loop = false;
+  CHECK(has(app::option_help(*app::find_option("health-jump-dps"), changed), "(default 900)"));
+  CHECK(has(app::option_help(*app::find_option("order"), changed), "(default ZXY)"));
+  CHECK(has(app::option_help(*app::find_option("avatars"), changed), "(default in-place)"));
+  CHECK(has(app::option_help(*app::find_option("loop"), changed), "(default --no-loop)"));
+  CHECK_FALSE(has(app::option_help(*app::find_option("health-jump-dps"), changed), "1500"));
+}
+
+TEST_CASE("options table: mode-dependent defaults come from the constants the code uses") {
+  const Docs d;
+  ViewerOptions o;
+  CHECK(app::default_panels(o) == app::kWindowPanels);
+  o.width = app::kBonesPanelMinWidth;
+  CHECK(app::default_panels(o) == std::string(app::kWindowPanels) + ",bones");
+  o.screenshot = "x.png";
+  CHECK(app::default_panels(o) == "none");
+  const std::string panels = app::option_help(*app::find_option("panels"));
+  CHECK(has(panels, std::string(app::kWindowPanels)));
+  CHECK(has(panels, std::to_string(app::kBonesPanelMinWidth)));
+  CHECK(has(d.help, panels));
+  CHECK(has(app::option_help(*app::find_option("size")),
+            "(default 1280x720; a --contact-sheet "
+            "tile 320x180)"));
+  CHECK(has(app::option_help(*app::find_option("play")), "(default in a window)"));
+  CHECK(has(app::option_help(*app::find_option("pause")), "(default when rendering to a file)"));
+}
+
+TEST_CASE("options table: File > Export passes on the rows marked export, in table order") {
+  std::vector<std::string> exported;
+  for (const app::OptionInfo& r : app::option_table())
+    if (r.exported) exported.push_back(r.long_flag);
+  // The export child's command line, as the window has always written it.
+  CHECK(exported == std::vector<std::string>{"--camera", "--camera-facing", "--overlay",
+                                             "--overlay-parts", "--order", "--variant", "--units",
+                                             "--file-units", "--decimals", "--avatars", "--interp",
+                                             "--speed", "--trail-seconds"});
+}
+
+TEST_CASE("exit codes: one table, in --help and the man page") {
+  const Docs d;
+  CHECK(has(d.help, "EXIT STATUS:\n"));
+  CHECK(has(d.man, ".SH EXIT STATUS\n"));
+  std::set<int> codes;
+  for (const app::ExitCode& e : app::kExitCodes) {
+    CAPTURE(e.code);
+    CHECK(codes.insert(e.code).second);
+    CHECK(has(d.help, "  " + std::to_string(e.code) + " "));
+    CHECK(has(d.man, ".B " + std::to_string(e.code) + "\n"));
+    CHECK(has(app::exit_codes_list(), std::to_string(e.code) + " " + std::string(e.name) + "\n"));
+  }
+  CHECK(codes ==
+        std::set<int>{app::kExitDone, app::kExitFailed, app::kExitUsage, app::kExitInterrupted});
 }
