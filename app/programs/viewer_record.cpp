@@ -146,6 +146,20 @@ void print_summary(const ClientStatus& s) {
                 static_cast<ull>(s.udp_refused));
 }
 
+// The summary and the takes; failed when no frame arrived (said last, in one line) or a
+// take failed.
+int report_end(const ClientStatus& s, const ClientConfig& config, bool recording) {
+  print_summary(s);
+  const bool ok = !recording || print_takes(s.recorder);
+  std::fflush(stdout);
+  if (s.total_frames == 0) {
+    std::fprintf(stderr, "mocap-viewer: no frame arrived from %s:%u\n", config.host.c_str(),
+                 static_cast<unsigned>(config.port));
+    return kExitFailed;
+  }
+  return ok ? kExitDone : kExitFailed;
+}
+
 }  // namespace
 
 int run_headless_record(const ViewerOptions& o) {
@@ -222,15 +236,7 @@ int run_headless_record(const ViewerOptions& o) {
 
   const ClientStatus final_status = finish_recording(client, !o.record.empty());
   demo.reset();
-  print_summary(final_status);
-  const bool ok = o.record.empty() || print_takes(final_status.recorder);
-  std::fflush(stdout);
-  if (final_status.total_frames == 0) {
-    std::fprintf(stderr, "mocap-viewer: no frame arrived from %s:%u\n", config.host.c_str(),
-                 static_cast<unsigned>(config.port));
-    return kExitFailed;
-  }
-  return ok ? kExitDone : kExitFailed;
+  return report_end(final_status, config, !o.record.empty());
 }
 
 }  // namespace mocap::app
