@@ -11,12 +11,10 @@ inline constexpr int kMaxDecimals = 6;
 // Enough for any float in fixed point: 39 integer digits, a sign, a point, kMaxDecimals.
 inline constexpr std::size_t kFixedTextSize = 64;
 
-// `value` in fixed point with `decimals` digits after the point (clamped to
-// 0..kMaxDecimals). It rounds the value's shortest round-trip decimal text, half away from
-// zero, so a value read from "2.675" shows "2.68" and one read from "24.000002" shows
-// "24.00": what the file says, not the float's binary noise. Never scientific notation,
-// never "-0" ("-0.001" at two decimals is "0.00"); NaN and infinities are "nan", "inf",
-// "-inf". The text is written into `buffer` (NUL-terminated) and returned.
+// `value` in fixed point with `decimals` digits (clamped to 0..kMaxDecimals), rounding its
+// shortest round-trip text half away from zero, so "2.675" shows "2.68": what the file says,
+// not the float's binary noise. Never scientific, never "-0"; NaN and infinities are "nan",
+// "inf", "-inf". Written into `buffer` (NUL-terminated) and returned.
 std::string_view format_fixed(float value, int decimals, char (&buffer)[kFixedTextSize]);
 
 // `text` shortened in the middle ("mixamorig:Left...Middle1") so that `width_of` of the

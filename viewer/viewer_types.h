@@ -31,12 +31,10 @@ bool parse_panels(std::string_view list, PanelSet& out, std::string& error);
 // The shown panels as that list ("none" when none).
 std::string panels_to_list(const PanelSet& panels);
 
-// The viewer's input and view state. The options that set it (--order, --overlay, ...) are
-// rows of mocap-viewer's options table (app/cli/viewer_options.h), which binds them to these
-// members: declared here, once, because viewer/ must not include app/.
-// A free camera asked for on the command line (--orbit), so that a view the user orbited
-// to is reproducible: the angles and distance, and the point the camera turns about
-// (nullopt: the centre the skeleton is framed on).
+// The viewer's input and view state, declared here because viewer/ must not include app/;
+// mocap-viewer's options table (app/cli/viewer_options.h) binds its rows to these members.
+// A free camera from the command line (--orbit), so an orbited view is reproducible; target
+// nullopt: the centre the skeleton is framed on.
 struct OrbitView {
   float yaw_deg = 0.0f, pitch_deg = 0.0f, distance = 400.0f;
   std::optional<glm::vec3> target;

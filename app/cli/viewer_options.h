@@ -1,17 +1,9 @@
-// mocap-viewer's options table: every setting declared once (storage, flags, settings.ini
-// key, allowed values, help). The command line (CLI11), settings.ini read/write and the
-// by-name get/set/iteration (for a man page or a bash completion) all go through it. The
-// command line is a contract scripts rely on: flags, value names and exit codes stay.
-//
-// Shape, like f3d's library/options.json: each row generates what it needs. A FIELD row
-// declares its member of ViewerOptions (type, default) and binds it; a BOUND row binds a
-// member of `view`, the viewer's own settings struct (viewer/viewer_types.h), whose type
-// and default are declared there because viewer/ must not include app/: the viewer takes
-// that struct as its input, so it is the table's storage and not a copy of it, and the
-// parsed command line fills it directly. A CUSTOM row binds one word to several members
-// through a named codec (--camera follow = front preset + follow hips).
-//
-// Adding an option: one row here (and the code that uses its value).
+// mocap-viewer's options table: every setting declared once, so the command line (CLI11, a
+// contract scripts rely on), settings.ini, --help, the man page and the completion agree.
+// A FIELD row declares and binds its member of ViewerOptions; a BOUND row binds a member of
+// viewer::ViewerSettings (declared in viewer/, which must not include app/: the viewer's
+// input is the table's storage, not a copy); a CUSTOM row binds one word to several
+// members through a codec (--camera follow). Adding an option: one row, and its use.
 #pragma once
 #include <algorithm>
 #include <filesystem>

@@ -9,19 +9,18 @@
 #include <thread>
 
 #include "app/export/frame_export.h"
-#include "stream/platform/interrupt.h"
-#include "app/session/live_source.h"
 #include "app/export/progress_bar.h"
 #include "app/export/video_encode_thread.h"
+#include "app/session/live_source.h"
+#include "stream/platform/interrupt.h"
 #include "viewer/viewer.h"
 
 namespace mocap::app {
 namespace {
 
 // The stream's rate in whole frames per second: from the median time between frames (the
-// steadiest figure), else the count over the last second.
-// A usual rate within 2 % is taken as that rate: on a loaded machine a 60 Hz stream's
-// median gap can read 16.4 ms, which is no reason for a 61 fps clip.
+// steadiest figure), else the count over the last second; snapped to a usual rate, since a
+// loaded machine's jitter is no reason for an odd clip rate.
 int stream_rate(const ClientStatus& status) {
   double rate = status.median_inter_arrival_ms > 0 ? 1000.0 / status.median_inter_arrival_ms
                                                    : status.frames_per_s;

@@ -16,8 +16,8 @@ namespace mocap::bvh_detail {
 
 namespace {
 
-// Asks for transparent huge pages on a large, not yet touched float array: first-touch
-// page faults are then 512 times fewer, which matters when a clip is hundreds of MB.
+// Asks for transparent huge pages on a large, not yet touched float array: far fewer
+// first-touch page faults for a large clip.
 void prefer_huge_pages(std::vector<float>& values) {
   platform::advise_huge_pages(values.data(), values.capacity() * sizeof(float));
 }

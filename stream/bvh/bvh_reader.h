@@ -47,14 +47,10 @@ inline constexpr std::size_t kBvhMaxNameLength = 1024;  // bytes of a joint name
 // every real writer does that, and it is what lets an error name the frame that is short.
 Clip read_bvh(std::string_view text, std::string_view file_name = "<memory>",
               const BvhReadOptions& options = {});
-// Reads the file through one reused buffer of about 1 MB (grown only for a header or a
-// single line longer than that), parsing each piece straight into the float array: peak
-// memory is the float data plus the buffer, whatever the file's size. Same clip, warnings
-// and errors as read_bvh of the file's bytes. A pipe, a device or a directory is refused
-// before anything is read ("file: is not a regular file (a character device)"), and so is
-// a file larger than options.max_file_bytes; a file that becomes shorter while it is read
-// is an error ("the file became shorter while it was read (X of Y bytes)"), one that grows
-// is read as far as the size it had when it was opened.
+// Reads the file through one reused buffer, parsing each piece straight into the float
+// array, so memory is the floats plus the buffer whatever the file's size. Same clip,
+// warnings and errors as read_bvh of the file's bytes. Refused: a pipe, a device, a
+// directory, a file over options.max_file_bytes, one that shrinks while it is read.
 Clip read_bvh_file(const std::filesystem::path& path, const BvhReadOptions& options = {});
 
 }  // namespace mocap

@@ -18,7 +18,7 @@ namespace mocap::platform {
 std::filesystem::path utf8_path(std::string_view name);
 std::string utf8_string(const std::filesystem::path& path);
 
-// Larger files are refused rather than read (a clip of 60 min at 120 Hz is about 1 GB).
+// Larger files are refused rather than read: the limit is far beyond any real take.
 inline constexpr std::uint64_t kDefaultMaxFileBytes = std::uint64_t{8} << 30;
 
 // A regular file read front to back in pieces into the caller's buffer (the BVH reader's

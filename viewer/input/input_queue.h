@@ -1,10 +1,7 @@
 // GLFW's key, char, mouse-button and scroll events queued as they arrive and replayed into
-// ImGui once a frame. ImGui 1.86 has no input queue and the GLFW backend polls the state
-// once a frame, so a tap shorter than a frame (press and release between two frames, common
-// at 10-30 fps in software rendering) would never be seen. Here each frame applies events in
-// order until one would change a key or button that already changed this frame; the rest
-// wait for the next frame, so every press is seen down for at least one frame, and with the
-// modifiers (Ctrl, Shift, Alt, Super) that were down when it was pressed.
+// ImGui once a frame: ImGui 1.86 has no input queue, so a tap between two frames would never
+// be seen. Each frame applies events until one would change a key or button a second time;
+// the rest wait, so every press is seen down for a frame, with the modifiers it was pressed with.
 #pragma once
 #include <imgui.h>
 

@@ -41,9 +41,9 @@ struct StatusFields {
     fields[count].rank = rank;
     return fields[count++].text;
   }
-  // Draws the line, or only measures it. Drawn as before fields could drop (the goldens keep
-  // their pixels): the source, the frame and the selection as items of their own, the
-  // fields of rank 3..6 that follow each other as one item.
+  // Draws the line, or only measures it: the source, the frame and the selection as items of
+  // their own, the fields of rank 3..6 that follow each other as one item (as the golden
+  // images have them).
   float draw(bool measure) const {
     float width = 0;
     char item[7 * 196];
