@@ -88,7 +88,9 @@ std::string man_page(const CommandDoc& doc, std::string_view version) {
       m << ".TP\n.B " << roff(command) << "\n" << roff(what) << "\n";
   }
   m << ".SH EXIT STATUS\n";
-  for (const ExitCode& e : kExitCodes) m << ".TP\n.B " << e.code << "\n" << roff(e.meaning) << "\n";
+  for (const ExitCode& e : kExitCodes)
+    if (doc.interruptible || e.code != kExitInterrupted)
+      m << ".TP\n.B " << e.code << "\n" << roff(e.meaning) << "\n";
   if (!doc.files.empty()) m << ".SH FILES\n" << roff(doc.files) << "\n";
   return m.str();
 }

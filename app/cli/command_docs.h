@@ -34,6 +34,7 @@ struct CommandDoc {
   std::vector<DocOption> options;
   std::vector<std::pair<std::string, std::string>> examples;  // command, what it does
   std::string files;                                          // the FILES section, empty for none
+  bool interruptible = true;  // Ctrl+C exits `interrupted` (else it is the normal end)
 };
 
 std::string man_page(const CommandDoc& doc, std::string_view version);

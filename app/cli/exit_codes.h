@@ -25,10 +25,12 @@ inline constexpr ExitCode kExitCodes[] = {
     {kExitInterrupted, "interrupted", "interrupted (Ctrl+C); an export then leaves no file"},
 };
 
-// The EXIT STATUS section of --help (a CLI11 footer).
-inline std::string exit_status_help() {
+// The EXIT STATUS section of --help (a CLI11 footer). A program that takes Ctrl+C as its
+// normal end (the sender emulator) leaves out `interrupted`.
+inline std::string exit_status_help(bool interruptible = true) {
   std::string text = "EXIT STATUS:\n";
   for (const ExitCode& e : kExitCodes) {
+    if (!interruptible && e.code == kExitInterrupted) continue;
     const std::string code = std::to_string(e.code);
     text += "  " + code + std::string(code.size() < 5 ? 5 - code.size() : 1, ' ');
     text += std::string(e.meaning) + "\n";

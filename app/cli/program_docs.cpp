@@ -14,7 +14,9 @@ CommandDoc sim_command_doc(const CLI::App& cli) {
   d.description =
       "mocap-stream-sim is a sender emulator: it listens for TCP clients as Axis Neuron does "
       "(several at once) and sends the clip's frames as text or binary BVH data at the clip's "
-      "rate, optionally as UDP datagrams too, so the viewer can be tried without a suit.";
+      "rate, optionally as UDP datagrams too, so the viewer can be tried without a suit. "
+      "Ctrl+C is its normal end: it then exits as done.";
+  d.interruptible = false;
   d.options = doc_options_of(cli);
   d.examples = {
       {"mocap-stream-sim take.bvh --port 7001 --format binary --loop",

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"mocap-stream-sim: serve a .bvh clip as a Perception Neuron (Axis Neuron) stream"};
   cli.allow_windows_style_options(false);  // "/work/take.bvh" is a path, not an option
   add_options(cli, c);
-  cli.footer(mocap::app::exit_status_help());
+  cli.footer(mocap::app::exit_status_help(false));  // Ctrl+C is how it is meant to stop
   if (mocap::app::print_docs_if_asked(argc, argv, mocap::app::sim_command_doc(cli)))
     return mocap::app::kExitDone;
   try {
