@@ -8,9 +8,13 @@
 #   fuzz/    libFuzzer targets, clang with MOCAP_FUZZ=ON
 set(MOCAP_SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data CACHE PATH
     "The shared recordings (data/bvh); a git worktree elsewhere can point here")
+# A doctest case that only skipped exits with this code (tests/doctest_main.cpp); CTest
+# reports it skipped. 77 is the skip code of Automake and Meson, unused by doctest.
+set(MOCAP_TEST_SKIP_EXIT_CODE 77)
 add_library(mocap_test_support INTERFACE)
 target_include_directories(mocap_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mocap_test_support INTERFACE
+  MOCAP_TEST_SKIP_EXIT_CODE=${MOCAP_TEST_SKIP_EXIT_CODE}
   MOCAP_SHARED_DATA_DIR="${MOCAP_SHARED_DATA}"
   MOCAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOCAP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -53,7 +57,7 @@ if(MOCAP_BUILD_TESTS)
       set(serial RUN_SERIAL ON)
     endif()
     doctest_discover_tests(${name} TEST_PREFIX "${label}: " ADD_LABELS 0
-      PROPERTIES LABELS ${label} SKIP_REGULAR_EXPRESSION "SKIPPED:" ${serial}
+      PROPERTIES LABELS ${label} SKIP_RETURN_CODE ${MOCAP_TEST_SKIP_EXIT_CODE} ${serial}
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endfunction()
 
@@ -84,8 +88,7 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output
                      ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh)
     set_tests_properties("golden: window: the Open dialog works from the keyboard" PROPERTIES
-      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works from the keyboard"
-      SKIP_REGULAR_EXPRESSION "SKIPPED:")
+      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: the Open dialog works from the keyboard")
     # Host, port and protocol across three runs of the window: --connect, plain, --demo.
     add_test(NAME "golden: window: connection settings persist and a plain start connects"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/connection_settings_test.sh
@@ -93,6 +96,29 @@ if(MOCAP_BUILD_TESTS)
                      ${CMAKE_CURRENT_SOURCE_DIR}/../assets/demo.bvh ${CMAKE_CURRENT_BINARY_DIR}/output)
     set_tests_properties("golden: window: connection settings persist and a plain start connects"
       PROPERTIES LABELS golden TIMEOUT 120 PASS_REGULAR_EXPRESSION "PASS: the real endpoint persists")
+  endif()
+
+  # The runner itself: a fixture's cases, each with a known verdict, run by CTest in a tree
+  # of their own (beside this one, so their failures are not this suite's) with the same
+  # skip property as every doctest suite; check_verdicts.sh checks what CTest reports.
+  if(NOT CMAKE_CROSSCOMPILING)
+    add_executable(mocap_runner_fixture runner/skip_fixture.cpp doctest_main.cpp)
+    target_link_libraries(mocap_runner_fixture PRIVATE mocap_test_support doctest::doctest mocap_warnings)
+    set(fixture_cases "fixture: a failing subcase beside a skipped one" "fixture: only a skip"
+        "fixture: a skip beside a passing check" "fixture: a failing check after a skip message"
+        "fixture: an exception beside a skip")
+    set(fixture_tests "")
+    foreach(case IN LISTS fixture_cases)
+      string(APPEND fixture_tests
+        "add_test([=[${case}]=] \"$<TARGET_FILE:mocap_runner_fixture>\" [=[--test-case=${case}]=])\n"
+        "set_tests_properties([=[${case}]=] PROPERTIES SKIP_RETURN_CODE ${MOCAP_TEST_SKIP_EXIT_CODE})\n")
+    endforeach()
+    file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/runner/CTestTestfile.cmake CONTENT "${fixture_tests}")
+    add_test(NAME "unit: runner: a skip is the test's own verdict, beside a pass or a failure"
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/runner/check_verdicts.sh ${CMAKE_CTEST_COMMAND}
+                     ${CMAKE_CURRENT_BINARY_DIR}/runner)
+    set_tests_properties("unit: runner: a skip is the test's own verdict, beside a pass or a failure"
+      PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS: every verdict as expected")
   endif()
 
   # Clips, GIFs and contact sheets: the encoder library, and the real mocap-viewer's output

@@ -47,11 +47,7 @@ build() {  # build PRESET [TARGET...]: configure and build (only TARGETs when gi
 }
 # The reason a skipped test gave: its "SKIPPED: ..." line in CTest's full log.
 skip_reason() {  # skip_reason PRESET TEST_NAME
-  awk -v name="$2" '
-    index($0, "Testing: " name) && substr($0, index($0, "Testing: ") + 9) == name { inside = 1; next }
-    inside && /SKIPPED:/ { sub(/.*SKIPPED: */, ""); print; exit }
-    inside && index($0, "\"" name "\" end time") { exit }' \
-    "build/$1/Testing/Temporary/LastTest.log" 2>/dev/null
+  awk -v name="$2" -f tests/tools/skip_reason.awk "build/$1/Testing/Temporary/LastTest.log" 2>/dev/null
 }
 run_ctest() {  # run_ctest PRESET [ctest args...]: every test once, counted by its outcome
   local preset=$1; shift

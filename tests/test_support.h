@@ -39,8 +39,14 @@ inline std::filesystem::path output_dir() {
   return MOCAP_TEST_OUTPUT_DIR;
 }
 
-// True when ../shared/data/ exists; otherwise prints "SKIPPED: ..." (CTest reports the
-// test as skipped) and the caller returns.
+// A test case that cannot run says MESSAGE("SKIPPED: reason") and returns. When nothing else
+// in it asserted, its program exits with kSkipExitCode (tests/doctest_main.cpp), which CTest
+// reports as skipped (SKIP_RETURN_CODE); beside a passing or failing assertion the case keeps
+// that verdict and the skipped part is still named in its output.
+inline constexpr const char* kSkipPrefix = "SKIPPED:";
+inline constexpr int kSkipExitCode = MOCAP_TEST_SKIP_EXIT_CODE;
+
+// True when ../shared/data/ exists; otherwise says it is skipped and the caller returns.
 inline bool have_shared_data() {
   if (std::filesystem::is_directory(shared_data_dir() / "bvh")) return true;
   MESSAGE("SKIPPED: ../shared/data/bvh is absent (" << shared_data_dir().string() << ")");
