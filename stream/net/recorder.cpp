@@ -14,7 +14,23 @@ namespace mocap {
 
 namespace {
 constexpr double kDefaultFrameTime = 1.0 / 60.0;  // until the stream's rate is known
+
+// Something other than a regular file at `path` (a symlink's target counts): a FIFO would
+// block the writer thread inside open() until a reader came, so it is refused up front.
+std::string not_a_regular_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(fs::path(path), ec);
+  if (ec || !fs::exists(st) || fs::is_regular_file(st)) return {};
+  const char* kind = fs::is_fifo(st)             ? "a FIFO"
+                     : fs::is_directory(st)      ? "a folder"
+                     : fs::is_character_file(st) ? "a character device"
+                     : fs::is_block_file(st)     ? "a block device"
+                     : fs::is_socket(st)         ? "a socket"
+                                                 : "something else";
+  return "recorder: cannot record to " + path + ": it is " + kind + ", not a regular file";
 }
+}  // namespace
 
 double snap_frame_time(double measured) {
   if (!(measured > 0.0)) return measured;
@@ -111,6 +127,7 @@ std::string Recorder::refusal(const RecordRequest& request) {
   const fs::path path(request.path);
   std::error_code ec;
   if (request.path.empty()) return "recorder: no file name";
+  if (std::string why = not_a_regular_file(request.path); !why.empty()) return why;
   if (!request.overwrite && fs::exists(fs::symlink_status(path, ec)))
     return "recorder: " + request.path +
            " exists; a take is never overwritten (choose another name, or --overwrite)";
@@ -147,11 +164,16 @@ Recorder::Take* Recorder::open_take(std::uint32_t avatar, std::uint32_t part, st
     error_ = "recorder: more than " + std::to_string(kMaxTakes) + " takes in one recording";
     return nullptr;
   }
+  const std::string path = take_path(request_.path, avatar, part);
+  if (std::string why = not_a_regular_file(path); !why.empty()) {
+    error_ = std::move(why);  // an avatar's or a part's file, checked when it is first needed
+    return nullptr;
+  }
   Take t;
   t.avatar = avatar;
   t.part = part;
   t.values = values;
-  t.path = take_path(request_.path, avatar, part);
+  t.path = path;
   t.open = true;
   std::string text = bvh_header_text(header);
   text += "Frames: ";

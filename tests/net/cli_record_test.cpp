@@ -1,6 +1,9 @@
 // The two programs end to end: mocap-stream-sim serves a file, mocap-viewer --headless
 // --record records it; the recording is read back and compared with the file.
 #include <doctest/doctest.h>
+#ifndef _WIN32
+#include <sys/stat.h>
+#endif
 
 #include <cstdio>
 #include <cstring>
@@ -160,4 +163,26 @@ TEST_CASE("mocap-viewer --headless --record: honest exit codes and one line per 
   CHECK(out.find("no valid frame arrived; no file written") != std::string::npos);
   CHECK(out.find("recorded ") == std::string::npos);
   CHECK_FALSE(fs::exists(none));
+}
+
+TEST_CASE("mocap-viewer --record onto a FIFO with --overwrite: refused in one line, no hang") {
+  MOCAP_POSIX_ONLY("mkfifo");
+#ifndef _WIN32
+  if (!have_programs()) return;
+  const fs::path dir = mocap::test::output_dir() / "net" / "cli_fifo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path fifo = dir / "take.bvh";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  // timeout(1): a writer blocked in open() would otherwise hang the test, not fail it.
+  int code = -1;
+  const std::string out = mocap::test::run_command("timeout 20 " + program("mocap-viewer") +
+                                                       " --headless --demo --overwrite --record " +
+                                                       fifo.string() + " --duration 0.5 2>&1",
+                                                   code);
+  CAPTURE(out);
+  CHECK(code == 1);
+  CHECK(out == "mocap-viewer: recorder: cannot record to " + fifo.string() +
+                   ": it is a FIFO, not a regular file\n");
+#endif
 }

@@ -4,6 +4,7 @@
 // stream's rate; all through real loopback sockets and real files.
 #include <doctest/doctest.h>
 #ifndef _WIN32
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #endif
@@ -197,6 +198,47 @@ TEST_CASE("an existing take is never overwritten without overwrite") {
   rec.wait();
   CHECK(rec.take_status(0).ok());
   CHECK(read_bvh_file(path).frame_count == 1);
+}
+
+TEST_CASE("a FIFO in a take's place is refused at once, even with overwrite") {
+  MOCAP_POSIX_ONLY("mkfifo");
+#ifndef _WIN32
+  const fs::path dir = out_dir("fifo");
+  const fs::path fifo = dir / "take.bvh";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  const std::string want =
+      "recorder: cannot record to " + fifo.string() + ": it is a FIFO, not a regular file";
+  RecordRequest r;
+  r.path = fifo.string();
+  r.overwrite = true;
+  Recorder rec;
+  CHECK_FALSE(rec.start(r));
+  CHECK(rec.error() == want);
+  r.overwrite = false;
+  CHECK(Recorder::refusal(r) == want);
+  RecordRequest folder;
+  folder.path = dir.string();
+  folder.overwrite = true;
+  CHECK(Recorder::refusal(folder).find(": it is a folder, not a regular file") !=
+        std::string::npos);
+
+  // An avatar's file that is a FIFO is refused when that avatar's first frame comes; the
+  // other avatar's take is written, and stopping returns (no writer waits in open()).
+  REQUIRE(mkfifo((dir / "other.avatar1.bvh").c_str(), 0600) == 0);
+  RecordRequest o;
+  o.path = (dir / "other.bvh").string();
+  o.overwrite = true;
+  REQUIRE(rec.start(o));
+  const std::vector<float> v(180, 1.0f);
+  rec.append(0, v, 1'000'000'000);
+  rec.append(1, v, 1'000'000'000);
+  rec.stop();
+  rec.wait();
+  CHECK(rec.take_count() == 1);
+  CHECK(rec.error() == "recorder: cannot record to " + (dir / "other.avatar1.bvh").string() +
+                           ": it is a FIFO, not a regular file");
+  CHECK(read_bvh_file(dir / "other.bvh").frame_count == 1);
+#endif
 }
 
 TEST_CASE("a layout change mid-take closes the take and opens take.part2.bvh") {
