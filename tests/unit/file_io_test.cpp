@@ -43,8 +43,8 @@ void spit(const fs::path& p, const std::string& text) {
 }
 
 // The whole of a file through platform::FileReader, as the BVH reader opens and reads it.
-bool read_whole_file(const fs::path& path, std::uint64_t max_bytes, std::string& out,
-                     std::string& error) {
+bool read_through_reader(const fs::path& path, std::uint64_t max_bytes, std::string& out,
+                         std::string& error) {
   out.clear();
   platform::FileReader reader;
   if (!reader.open(path, max_bytes, error)) return false;
@@ -60,27 +60,27 @@ bool read_whole_file(const fs::path& path, std::uint64_t max_bytes, std::string&
 
 }  // namespace
 
-TEST_CASE("read_whole_file: a regular file whole, the size bound, a missing file") {
+TEST_CASE("FileReader: a regular file whole, the size bound, a missing file") {
   const fs::path p = fresh("file_io_plain.txt");
   spit(p, "hello\nworld\n");
   std::string bytes;
   std::string error;
-  REQUIRE(read_whole_file(p, 1024, bytes, error));
+  REQUIRE(read_through_reader(p, 1024, bytes, error));
   CHECK(bytes == "hello\nworld\n");
-  CHECK_FALSE(read_whole_file(p, 5, bytes, error));
+  CHECK_FALSE(read_through_reader(p, 5, bytes, error));
   CHECK(error.find("larger than the 5-byte limit (12 bytes)") != std::string::npos);
-  CHECK_FALSE(read_whole_file(p.string() + ".absent", 1024, bytes, error));
+  CHECK_FALSE(read_through_reader(p.string() + ".absent", 1024, bytes, error));
   CHECK(error.find("cannot open: No such file") == 0);
 }
 
 #ifdef _WIN32
-TEST_CASE("read_whole_file refuses the NUL device and a directory before reading (Windows)") {
+TEST_CASE("FileReader refuses the NUL device and a directory before reading (Windows)") {
   std::string bytes;
   std::string error;
-  CHECK_FALSE(read_whole_file("NUL", platform::kDefaultMaxFileBytes, bytes, error));
+  CHECK_FALSE(read_through_reader("NUL", platform::kDefaultMaxFileBytes, bytes, error));
   CHECK(error == "is not a regular file (a character device)");
   CHECK(bytes.empty());
-  CHECK_FALSE(read_whole_file(test::output_dir(), 1 << 20, bytes, error));
+  CHECK_FALSE(read_through_reader(test::output_dir(), 1 << 20, bytes, error));
   CHECK(error == "is a directory");
   try {
     read_bvh_file("NUL");
@@ -90,7 +90,7 @@ TEST_CASE("read_whole_file refuses the NUL device and a directory before reading
   }
 }
 
-TEST_CASE("TakeFile and read_whole_file take UTF-8 names (Windows: the wide API)") {
+TEST_CASE("TakeFile and FileReader take UTF-8 names (Windows: the wide API)") {
   const fs::path p = test::output_dir() / fs::path(u8"take-\u00e9t\u00e9-\u65e5\u672c.bvh");
   fs::remove(p);
   platform::TakeFile take;
@@ -99,7 +99,7 @@ TEST_CASE("TakeFile and read_whole_file take UTF-8 names (Windows: the wide API)
   CHECK(take.close());
   std::string bytes;
   std::string error;
-  REQUIRE(read_whole_file(p, 16, bytes, error));
+  REQUIRE(read_through_reader(p, 16, bytes, error));
   CHECK(bytes == "abc");
   CHECK(fs::exists(p));
   CHECK_FALSE(take.create(p, platform::CreateMode::Exclusive));
@@ -109,20 +109,20 @@ TEST_CASE("TakeFile and read_whole_file take UTF-8 names (Windows: the wide API)
 }
 #endif
 
-TEST_CASE("read_whole_file refuses /dev/zero, a pipe and a directory before reading") {
+TEST_CASE("FileReader refuses /dev/zero, a pipe and a directory before reading") {
 #ifdef _WIN32
   MOCAP_POSIX_ONLY("/dev/zero and mkfifo; the NUL device and a directory are tested above");
 #else
   std::string bytes;
   std::string error;
-  CHECK_FALSE(read_whole_file("/dev/zero", platform::kDefaultMaxFileBytes, bytes, error));
+  CHECK_FALSE(read_through_reader("/dev/zero", platform::kDefaultMaxFileBytes, bytes, error));
   CHECK(error == "is not a regular file (a character device)");
   CHECK(bytes.empty());
   const fs::path fifo = fresh("file_io_fifo");
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
-  CHECK_FALSE(read_whole_file(fifo, 1 << 20, bytes, error));  // no writer: no hang
+  CHECK_FALSE(read_through_reader(fifo, 1 << 20, bytes, error));  // no writer: no hang
   CHECK(error == "is not a regular file (a pipe)");
-  CHECK_FALSE(read_whole_file(test::output_dir(), 1 << 20, bytes, error));
+  CHECK_FALSE(read_through_reader(test::output_dir(), 1 << 20, bytes, error));
   CHECK(error == "is a directory");
   // Through the BVH reader: a BvhError naming the file, no memory growth, no hang.
   try {
