@@ -419,7 +419,8 @@ TEST_CASE("flood: a sender as fast as it can, the render loop keeps 60 Hz, memor
   // both cores busy too), on this machine, now; measured before and after the flood, the
   // worse of the two counts (a shared machine's load comes and goes).
   RenderLoop loop(client, clip.skeleton);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Warmed up: half a second of ticks (30 at 60 Hz) before the baseline is measured.
+  REQUIRE(wait_until([&] { return loop.loops() >= 30; }, 30.0));
   const LoopFigures before = loop_beside_busy_threads(loop, 2.0);
   client.start_recording(rr);
   client.connect(co.config);

@@ -193,7 +193,8 @@ TEST_CASE("the client shuts down cleanly in every state") {
   // Connecting to a port nobody serves, then destroyed while retrying.
   {
     StreamClient c(client_options(free_port()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    REQUIRE(
+        wait_status(c, [](const ClientStatus& s) { return s.state == ConnectionState::Retrying; }));
   }
   // Destroyed while connected and receiving.
   const Clip clip = make_synthetic_clip(180, 10, 1.0 / 120.0);

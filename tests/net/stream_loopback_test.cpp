@@ -115,7 +115,12 @@ TEST_CASE("paced at 240 Hz: the rate, the inter-arrival history and no late or m
   server.start();
   FrameCollector tap;
   StreamClient client(client_options(server.port(), &tap));
-  REQUIRE(server.wait_done(30.0));
+  // The rate over the last second, polled while the frames come: it must read above 0 then.
+  double peak_frames_per_s = 0.0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!server.wait_done(0.01) && std::chrono::steady_clock::now() < until)
+    peak_frames_per_s = std::max(peak_frames_per_s, client.status().frames_per_s);
+  REQUIRE(server.wait_done(0.0));
   REQUIRE(wait_until([&] { return tap.size() >= kFrames; }, 10.0));
   const auto items = tap.items();
   REQUIRE(items.size() == kFrames);
@@ -131,25 +136,29 @@ TEST_CASE("paced at 240 Hz: the rate, the inter-arrival history and no late or m
   // Each frame arrives after it was sent; the received span follows the sent one, within
   // what a descheduled thread can add at either end.
   CHECK(std::abs(recv_span_s - send_span_s) < 0.05 + 0.1 * send_span_s);
-  // Two status ticks (0.1 s each) after the last frame: the median is of the final history.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  REQUIRE(wait_status(client, [](const ClientStatus& s) { return s.arrival_count >= 300; }));
+  // The first status published with every interval (the history holds 512) carries the
+  // median of the final history: it is computed at the same tick.
+  REQUIRE(
+      wait_status(client, [](const ClientStatus& st) { return st.arrival_count == kFrames - 1; }));
   const ClientStatus s = client.status();
-  // The history's mean interval is the received span over its frames: near the sent mean.
+  // The intervals telescope to the received span (the tap's stamps are the client's own):
+  // equal but for the rounding of each ~4 ms interval to a float (2^-24 relative).
   double sum_ms = 0.0;
   for (std::uint32_t i = 0; i < s.arrival_count; ++i) sum_ms += s.inter_arrival_ms[i];
   const double mean_recv_ms = sum_ms / s.arrival_count;
   const double mean_sent_ms = send_span_s * 1e3 / (kFrames - 1);
   MESSAGE("inter-arrival: median " << s.median_inter_arrival_ms << " ms, mean " << mean_recv_ms
                                    << " ms; sent every " << mean_sent_ms << " ms");
-  CHECK(mean_recv_ms == doctest::Approx(mean_sent_ms).epsilon(0.25));
+  CHECK(mean_recv_ms == doctest::Approx(recv_span_s * 1e3 / (kFrames - 1)).epsilon(1e-6));
   // The median the client publishes is the median of the history it publishes with it.
   std::vector<float> history(s.inter_arrival_ms.begin(),
                              s.inter_arrival_ms.begin() + s.arrival_count);
   std::nth_element(history.begin(), history.begin() + history.size() / 2, history.end());
   CHECK(s.median_inter_arrival_ms == doctest::Approx(history[history.size() / 2]));
   CHECK(s.missing_frames == 0);
-  CHECK(s.frames_per_s >= 0.0);
+  // Above 0 while frames came; 0 once a second (the rate's window) has passed without any.
+  CHECK(peak_frames_per_s > 0.0);
+  CHECK(wait_status(client, [](const ClientStatus& st) { return st.frames_per_s == 0.0; }));
 }
 
 TEST_CASE("several clients at once each get every frame - several avatars are told apart") {
