@@ -116,18 +116,23 @@ if d:
 # bench_stream_latency
 def lat(t):
     e = re.search(r"encode began -> readable in the buffer\s+p50\s+([\d.]+) us\s+p99\s+([\d.]+) us", t)
-    b = re.search(r"baseline: bare blocking TCP write -> read\s+p50\s+([\d.]+) us\s+p99\s+([\d.]+) us", t)
+    b = re.search(r"baseline: encode began -> bare blocking TCP read\s+p50\s+([\d.]+) us\s+p99\s+([\d.]+) us", t)
     if not e or not b:
         return None
+    # The ratios the benchmark prints are over the same frames for both (its own figures).
+    r = re.search(r"ratio \(encode began -> readable\) / baseline.*?p50 ([\d.]+)x, p99 ([\d.]+)x", t)
+    b50, b99 = float(b.group(1)), float(b.group(2))
     return {"key": float(e.group(2)), "p50": float(e.group(1)), "p99": float(e.group(2)),
-            "b50": float(b.group(1)), "b99": float(b.group(2))}
+            "b50": b50, "b99": b99,
+            "r50": float(r.group(1)) if r else float(e.group(1)) / b50,
+            "r99": float(r.group(2)) if r else float(e.group(2)) / b99}
 for fmt in ("text", "binary"):
     d = best(f"bench_stream_latency_{fmt}", lat, False)
     if d:
         row("bench_stream_latency", f"{fmt}, 120 Hz: encode -> readable p50", d["p50"], "us",
-            d["b50"], "us bare TCP", "", False, d["p50"] / d["b50"])
+            d["b50"], "us bare TCP", "", False, d["r50"])
         row("bench_stream_latency", f"{fmt}, 120 Hz: encode -> readable p99", d["p99"], "us",
-            d["b99"], "us bare TCP", "p99 < 200 us", False, d["p99"] / d["b99"])
+            d["b99"], "us bare TCP", "p99 < 200 us", False, d["r99"])
 
 # bench_stream_cpu
 def cpu(t):
