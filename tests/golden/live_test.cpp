@@ -16,10 +16,10 @@
 #include <thread>
 #include <vector>
 
+#include "app/cli/settings.h"
 #include "app/session/demo_source.h"
 #include "app/session/live_source.h"
 #include "app/session/session.h"
-#include "app/cli/settings.h"
 #include "golden_semantics.h"
 #include "image_compare.h"
 #include "stream/bvh/bvh_reader.h"
@@ -219,9 +219,8 @@ TEST_CASE("connect, disconnect and reconnect through the panel's requests") {
   CHECK(view.layout == "354 values: displacement, no reference");
   CHECK(view.format == "text");
   CHECK(view.sensor_health);
-  // The last frame came after the connect was asked for (no wall-clock bound: a loaded
-  // machine may deschedule this loop for a while).
-  CHECK(view.since_last_frame_s >= 0.0);
+  // The last frame came after the connect was asked for (no tighter wall-clock bound: a
+  // loaded machine may deschedule this loop for a while).
   CHECK(view.since_last_frame_s <= since_asked_s);
   // Arrivals: the plot has data and a median (the rate itself is checked against the
   // sender's own send stamps in the net suite's 240 Hz test, not against the wall clock).
@@ -229,11 +228,15 @@ TEST_CASE("connect, disconnect and reconnect through the panel's requests") {
       pump_until(live, scene, settings, view, [&] { return view.inter_arrival_ms.size() > 30; }));
   // On a loaded machine frames come in bursts (many in one read, 0 ms apart), so the median
   // may be 0; the intervals plotted are not all 0.
-  const auto [shortest, longest] =
-      std::minmax_element(view.inter_arrival_ms.begin(), view.inter_arrival_ms.end());
-  CHECK(*shortest >= 0.0f);
-  CHECK(*longest > 0.0f);
-  CHECK(view.median_inter_arrival_ms >= 0.0);
+  // No interval is longer than the whole time since the connect was asked for (a unit or
+  // clock mix-up would be): that bound holds however loaded the machine.
+  const double connected_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - asked).count();
+  const float longest =
+      *std::max_element(view.inter_arrival_ms.begin(), view.inter_arrival_ms.end());
+  CHECK(longest > 0.0f);
+  CHECK(longest <= connected_ms);
+  CHECK(view.median_inter_arrival_ms <= connected_ms);
 
   req.clear();
   req.disconnect = true;
@@ -277,7 +280,7 @@ TEST_CASE("a sender that is not there: retrying, with the reason and a countdown
   viewer::ViewerSettings settings;
   viewer::ConnectionView view;
   REQUIRE(pump_until(live, scene, settings, view, [&] {
-    return view.state == viewer::ConnectionView::State::Retrying && view.retry_in_s >= 0.0;
+    return view.state == viewer::ConnectionView::State::Retrying && view.retry_in_s > 0.0;
   }));
   CHECK_FALSE(view.reason.empty());
   CHECK(view.since_last_frame_s < 0.0);
@@ -376,10 +379,8 @@ TEST_CASE("--demo in-process: two avatars over real TCP, side by side, moving") 
   CHECK(scene.avatars[0].offset.x < 0.0f);
   CHECK(scene.avatars[1].offset.x > 0.0f);
   const std::vector<float> first = scene.avatars[0].values;
-  REQUIRE(pump_until(live, scene, settings, view, [&] { return view.frames_total > 90; }));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  live.update(scene, settings, view);
-  CHECK(scene.avatars[0].values != first);
+  REQUIRE(pump_until(live, scene, settings, view,
+                     [&] { return view.frames_total > 90 && scene.avatars[0].values != first; }));
   CHECK(scene.avatars[0].values != scene.avatars[1].values);  // offset in time
   CHECK(view.avatars.size() == 2);
 

@@ -215,12 +215,15 @@ TEST_CASE("Ctrl+C during --video leaves neither the clip nor its part file") {
           "320x180", clip.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  // Interrupt once the part file exists (the encoder is running), within 30 s.
+  // Interrupt once the part file has frames in it (the encoder is running), within 30 s.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!std::filesystem::exists(part) && std::chrono::steady_clock::now() < deadline)
+  const auto has_frames = [&] {
+    std::error_code ec;
+    return std::filesystem::file_size(part, ec) > 0 && !ec;
+  };
+  while (!has_frames() && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  CHECK(std::filesystem::exists(part));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  CHECK(has_frames());
   kill(child, SIGINT);
   int status = 0;
   REQUIRE(waitpid(child, &status, 0) == child);
