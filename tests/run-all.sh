@@ -8,7 +8,8 @@
 #   wine     the unit and net tests cross-built for Windows (MinGW-w64) and run under wine64,
 #            then the cross-OS loopback tests (Windows sender -> Linux recorder and back)
 # MOCAP_STAGES="release asan" picks stages. Nothing is retried: a test that fails once is a
-# failure. Skipped tests are listed by name with their reason. Ends with one line:
+# failure. Skipped tests are listed by name with their reason. Ends with two lines:
+#   stages: release N s, tsan N s, ...
 #   total: N passed, N failed, N skipped
 # A stage is a function stage_NAME; adding one is adding a function and its name to `stages`.
 set -uo pipefail
@@ -179,8 +180,11 @@ for stage in $stages; do
 done
 
 note "summary"
-printf 'stage time: %s\n' "${times[@]}"
 [ ${#skips[@]} -gt 0 ] && printf 'skipped: %s\n' "${skips[@]}"
 [ ${#failures[@]} -gt 0 ] && printf 'failed: %s\n' "${failures[@]}"
+# Each stage's time, on the line just before the closing one (which stays as it is).
+stage_line=""
+for t in "${times[@]}"; do stage_line+="${stage_line:+, }$t"; done
+echo "stages: $stage_line"
 echo "total: $passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ]
