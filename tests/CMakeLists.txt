@@ -104,6 +104,9 @@ if(MOCAP_BUILD_TESTS)
   if(NOT CMAKE_CROSSCOMPILING)
     add_executable(mocap_runner_fixture runner/skip_fixture.cpp doctest_main.cpp)
     target_link_libraries(mocap_runner_fixture PRIVATE mocap_test_support doctest::doctest mocap_warnings)
+    if(TARGET mocap_unit_tests)  # built wherever the unit tests are (the asan stage too)
+      add_dependencies(mocap_unit_tests mocap_runner_fixture)
+    endif()
     set(fixture_cases "fixture: a failing subcase beside a skipped one" "fixture: only a skip"
         "fixture: a skip beside a passing check" "fixture: a failing check after a skip message"
         "fixture: an exception beside a skip")
