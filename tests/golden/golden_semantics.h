@@ -243,20 +243,42 @@ inline glm::vec3 joint_colour(const viewer::Scene& scene, std::size_t a, std::si
              : own;
 }
 
+// The joints of a hand (a joint with four or more children: the hand's five fingers), the
+// hand itself and the joint above it (the forearm): where joints crowd closer together than
+// a label box is wide, so only there can another joint's label or ring cover a joint.
+inline std::vector<bool> crowded_joints(const Skeleton& skeleton) {
+  const std::size_t n = skeleton.joints.size();
+  std::vector<int> children(n, 0);
+  for (const Joint& joint : skeleton.joints)
+    if (joint.parent >= 0) ++children[static_cast<std::size_t>(joint.parent)];
+  std::vector<bool> in_hand(n, false), crowded(n, false);
+  for (std::size_t j = 0; j < n; ++j) {  // a parent comes before its children
+    const int parent = skeleton.joints[j].parent;
+    const bool hand = children[j] >= 4;
+    in_hand[j] = hand || (parent >= 0 && in_hand[static_cast<std::size_t>(parent)]);
+    if (in_hand[j]) crowded[j] = true;
+    if (hand && parent >= 0) crowded[static_cast<std::size_t>(parent)] = true;
+  }
+  return crowded;
+}
+
 // Every joint inside the image and not under a panel lands on (within `radius` px of) a
 // pixel of its colour in `img`, projected through `twin`'s camera (the same scene and
 // settings rendered in process). Joints hidden behind others are listed: at most
-// `allowed_hidden` of them pass. A joint not on its colour with an overlay label or a
-// no-sensor ring over it, or the trail's end on it, is excused and counted: more joints must
-// be found on their colour than are excused.
+// `allowed_hidden` of them pass. A joint not on its colour is excused (and counted) only
+// where it can be hidden: the trail's end on it, or an overlay label or a no-sensor ring
+// over it in a hand (crowded_joints); every other joint must be on its colour, and more
+// joints must be found on their colour than are excused (the densest golden, every label at
+// 800x600, excuses 25 of 59: the hands' joints and the selected forearm beside them).
 inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene& scene,
                                 const Image& img, std::size_t allowed_hidden = 0, int radius = 2) {
   const viewer::Viewer& view = *twin.view;
   std::size_t checked = 0, under_label = 0;
-  std::string missing;
+  std::string missing, excused;
   std::size_t missed = 0;
   for (std::size_t a = 0; a < scene.avatars.size(); ++a) {
     const viewer::Avatar& av = scene.avatars[a];
+    const std::vector<bool> crowded = crowded_joints(av.skeleton);
     for (std::size_t j = 0; j < av.skeleton.joints.size(); ++j) {
       const glm::vec2 p = view.project(av.joint_position(j));
       const int x = static_cast<int>(std::lround(p.x)), y = static_cast<int>(std::lround(p.y));
@@ -279,8 +301,10 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
       const bool trail_end = scene.trail.avatar == static_cast<int>(a) &&
                              scene.trail.joint == static_cast<int>(j) &&
                              scene.trail.trail.size() > 1;
-      const bool under = std::any_of(twin.labels.begin(), twin.labels.end(), label_over) ||
-                         std::any_of(twin.rings.begin(), twin.rings.end(), ring_over) || trail_end;
+      const bool under =
+          trail_end ||
+          (crowded[j] && (std::any_of(twin.labels.begin(), twin.labels.end(), label_over) ||
+                          std::any_of(twin.rings.begin(), twin.rings.end(), ring_over)));
       // Its sphere, or where the sphere is smaller than the bones meeting there (finger tips,
       // far away) the bone it owns or the parent's bone that ends in it: all of them this
       // joint's or its parent's colour, none another joint's.
@@ -297,6 +321,7 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
         ++checked;
       } else if (under) {
         ++under_label;  // hidden by a label or the trail: excused, counted
+        excused += av.skeleton.joints[j].name + " ";
       } else {
         ++missed;
         const unsigned char* c = img.at(x, y);
@@ -309,7 +334,7 @@ inline void check_joint_colours(const InProcessRender& twin, const viewer::Scene
   }
   MESSAGE("joint colours: " << checked << " joints on their colour, " << under_label
                             << " under a label or the trail excused, " << missed
-                            << " not on their colour");
+                            << " not on their colour; excused: " << excused);
   INFO("joints not on their colour: " << missing);
   CHECK(checked > 0);
   CHECK(checked > under_label);
