@@ -174,9 +174,10 @@ TEST_CASE("mocap-viewer --record onto a FIFO with --overwrite: refused in one li
   fs::create_directories(dir);
   const fs::path fifo = dir / "take.bvh";
   REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
-  // timeout(1): a writer blocked in open() would otherwise hang the test, not fail it.
+  // timeout(1), KILL after TERM: a writer blocked in open() would otherwise hang the test
+  // (TERM asks for a clean stop, which waits for that writer).
   int code = -1;
-  const std::string out = mocap::test::run_command("timeout 20 " + program("mocap-viewer") +
+  const std::string out = mocap::test::run_command("timeout -k 5 20 " + program("mocap-viewer") +
                                                        " --headless --demo --overwrite --record " +
                                                        fifo.string() + " --duration 0.5 2>&1",
                                                    code);

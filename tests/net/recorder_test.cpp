@@ -4,6 +4,7 @@
 // stream's rate; all through real loopback sockets and real files.
 #include <doctest/doctest.h>
 #ifndef _WIN32
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <thread>
 
@@ -224,7 +226,8 @@ TEST_CASE("a FIFO in a take's place is refused at once, even with overwrite") {
 
   // An avatar's file that is a FIFO is refused when that avatar's first frame comes; the
   // other avatar's take is written, and stopping returns (no writer waits in open()).
-  REQUIRE(mkfifo((dir / "other.avatar1.bvh").c_str(), 0600) == 0);
+  const fs::path avatar_fifo = dir / "other.avatar1.bvh";
+  REQUIRE(mkfifo(avatar_fifo.c_str(), 0600) == 0);
   RecordRequest o;
   o.path = (dir / "other.bvh").string();
   o.overwrite = true;
@@ -232,8 +235,17 @@ TEST_CASE("a FIFO in a take's place is refused at once, even with overwrite") {
   const std::vector<float> v(180, 1.0f);
   rec.append(0, v, 1'000'000'000);
   rec.append(1, v, 1'000'000'000);
-  rec.stop();
-  rec.wait();
+  auto stopped = std::async(std::launch::async, [&] {
+    rec.stop();
+    rec.wait();
+  });
+  const bool returned = stopped.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+  CHECK_MESSAGE(returned, "the writer thread is blocked in open() on the FIFO");
+  if (!returned) {  // a reader lets that open() return, so the test ends (failed)
+    const int reader = ::open(avatar_fifo.c_str(), O_RDONLY | O_NONBLOCK);
+    stopped.wait();
+    if (reader >= 0) ::close(reader);
+  }
   CHECK(rec.take_count() == 1);
   CHECK(rec.error() == "recorder: cannot record to " + (dir / "other.avatar1.bvh").string() +
                            ": it is a FIFO, not a regular file");
