@@ -34,7 +34,7 @@ target_link_libraries(mocap_bvh PUBLIC mocap_model mocap_platform PRIVATE mocap_
 
 add_library(mocap_net STATIC
   net/frame_decoder.cpp net/frame_decoder_text.cpp net/frame_decoder_binary.cpp net/frame_encoder.cpp net/stream_client.cpp net/stream_client_connection.cpp net/stream_client_status.cpp net/stream_server.cpp
-  net/recorder.cpp net/take_writer.cpp)
+  net/recorder.cpp net/rate_estimator.cpp net/take_writer.cpp)
 target_link_libraries(mocap_net PUBLIC mocap_bvh mocap_model mocap_platform mocap_asio PRIVATE mocap_warnings)
 
 add_library(mocap_analysis STATIC

@@ -100,11 +100,22 @@ bool print_takes(const RecorderStatus& r) {
   bool ok = r.error[0] == '\0' && r.take_count > 0 && r.rejected == 0;
   for (std::uint32_t i = 0; i < r.take_count; ++i) {
     const TakeStatus& t = r.takes[i];
-    if (t.created && t.frames_on_disk > 0)
-      std::printf("recorded %llu frames to %s (avatar %u%s%s, %u values, frame time %.9g s)\n",
+    if (t.created && t.frames_on_disk > 0) {
+      char rate[96];
+      if (t.rate_measured)
+        std::snprintf(rate, sizeof rate, "%.6g Hz measured", 1.0 / t.frame_time);
+      else
+        std::snprintf(rate, sizeof rate, "rate not measured: written as %.6g Hz",
+                      1.0 / t.frame_time);
+      std::printf("recorded %llu frames to %s (avatar %u%s%s, %u values, frame time %.9g s, %s)\n",
                   static_cast<ull>(t.frames_on_disk), t.path.data(), t.avatar,
                   t.part > 1 ? ", part " : "", t.part > 1 ? std::to_string(t.part).c_str() : "",
-                  t.value_count, t.frame_time);
+                  t.value_count, t.frame_time, rate);
+      if (t.rate_changed)
+        std::printf("the rate of %s changed during the take: %.4g .. %.4g Hz (its Frame Time is "
+                    "the take's mean)\n",
+                    t.path.data(), t.slowest_hz, t.fastest_hz);
+    }
     if (t.part > 1)
       std::printf("avatar %u changed its layout to %u values: a new take, %s\n", t.avatar,
                   t.value_count, t.path.data());
@@ -180,7 +191,9 @@ int run_headless_record(const ViewerOptions& o) {
   if (!o.record.empty()) {
     // Refused before connecting: an existing take, a missing folder.
     if (const std::string why = Recorder::refusal(request); !why.empty()) {
-      std::fprintf(stderr, "mocap-viewer: %s\n", why.c_str());
+      const bool exists = why.find(" exists") != std::string::npos;
+      std::fprintf(stderr, "mocap-viewer: %s%s\n", why.c_str(),
+                   exists ? " (choose another name, or --overwrite)" : "");
       return 1;
     }
   }

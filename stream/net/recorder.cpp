@@ -12,15 +12,11 @@
 
 namespace mocap {
 
-namespace {
-constexpr double kDefaultFrameTime = 1.0 / 60.0;  // until the stream's rate is known
-}
-
 double snap_frame_time(double measured) {
   if (!(measured > 0.0)) return measured;
-  for (double hz : {24.0, 25.0, 30.0, 50.0, 60.0, 90.0, 100.0, 120.0, 125.0, 240.0}) {
+  for (double hz : {24.0, 25.0, 30.0, 50.0, 60.0, 90.0, 96.0, 100.0, 120.0, 125.0, 240.0}) {
     const double t = 1.0 / hz;
-    if (std::fabs(measured - t) <= 0.02 * t) return t;
+    if (std::fabs(measured - t) <= 0.005 * t) return t;
   }
   return measured;
 }
@@ -37,15 +33,46 @@ std::string take_path(const std::string& base, std::uint32_t avatar, std::uint32
 }
 
 namespace {
-// True if `folder` holds `stem`.bvh or a file of its recording (`stem`.avatar1.bvh, ...).
-bool take_name_used(const std::filesystem::path& folder, const std::string& stem) {
+// True for "avatar12", "part3", "avatar2.part3": the names take_path gives the other files
+// of a recording.
+bool is_take_suffix(std::string_view s) {
+  auto number_after = [&](std::string_view word) {
+    if (!s.starts_with(word)) return false;
+    s.remove_prefix(word.size());
+    std::size_t digits = 0;
+    while (digits < s.size() && s[digits] >= '0' && s[digits] <= '9') ++digits;
+    s.remove_prefix(digits);
+    return digits > 0;
+  };
+  if (s.starts_with("avatar")) {
+    if (!number_after("avatar")) return false;
+    if (s.empty()) return true;
+    if (!s.starts_with(".")) return false;
+    s.remove_prefix(1);
+  }
+  return number_after("part") && s.empty();
+}
+
+// The first file of the recording of `base` (base itself, base's .avatar<k> and .part<n>
+// files) that exists; empty if none does.
+std::string existing_take_file(const std::filesystem::path& base) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::exists(folder / (stem + ".bvh"), ec)) return true;
-  const std::string prefix = stem + ".";
-  for (std::filesystem::directory_iterator it(folder.empty() ? "." : folder, ec), end;
-       !ec && it != end; it.increment(ec))
-    if (it->path().filename().string().starts_with(prefix)) return true;
-  return false;
+  if (fs::exists(fs::symlink_status(base, ec))) return base.string();
+  const fs::path folder = base.parent_path();
+  const std::string ext = base.has_extension() ? base.extension().string() : std::string(".bvh");
+  const std::string prefix = base.stem().string() + ".";
+  for (fs::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() + ext.size() || !name.starts_with(prefix) ||
+        !name.ends_with(ext))
+      continue;
+    const std::string_view middle(name.data() + prefix.size(),
+                                  name.size() - prefix.size() - ext.size());
+    if (is_take_suffix(middle)) return (folder / name).string();
+  }
+  return {};
 }
 }  // namespace
 
@@ -62,35 +89,16 @@ std::string new_take_path(const std::string& folder, std::time_t now) {
   for (int n = 1; n <= 1000; ++n) {
     std::string stem = stamp;
     if (n > 1) stem.append("-").append(std::to_string(n));
-    if (!take_name_used(dir, stem)) return (dir / (stem + ".bvh")).string();
+    if (existing_take_file(dir / (stem + ".bvh")).empty()) return (dir / (stem + ".bvh")).string();
   }
   return {};
 }
 
-void Recorder::RateEstimator::add(std::int64_t t_ns) {
-  times_[head_] = t_ns;
-  head_ = (head_ + 1) % kTimes;
-  count_ = std::min(count_ + 1, kTimes);
-}
-
-double Recorder::RateEstimator::frame_time() const {
-  if (count_ < 2) return 0.0;
-  if (count_ <= kSpan) {  // too few for spans: the mean gap
-    const std::int64_t first = times_[(head_ + kTimes - count_) % kTimes];
-    const std::int64_t last = times_[(head_ + kTimes - 1) % kTimes];
-    return static_cast<double>(last - first) * 1e-9 / static_cast<double>(count_ - 1);
-  }
-  std::array<double, kTimes> spans;
-  const std::size_t oldest = (head_ + kTimes - count_) % kTimes;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + kSpan < count_; ++i) {
-    const std::int64_t a = times_[(oldest + i) % kTimes];
-    const std::int64_t b = times_[(oldest + i + kSpan) % kTimes];
-    spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan);
-  }
-  auto mid = spans.begin() + static_cast<std::ptrdiff_t>(n / 2);
-  std::nth_element(spans.begin(), mid, spans.begin() + static_cast<std::ptrdiff_t>(n));
-  return *mid;
+std::string typed_take_path(const std::string& typed, const std::string& folder) {
+  std::filesystem::path p(typed);
+  if (!p.has_extension()) p += ".bvh";
+  if (!p.has_parent_path() && !folder.empty()) p = std::filesystem::path(folder) / p;
+  return p.string();
 }
 
 Recorder::Recorder() : Recorder(Options{}) {}
@@ -111,9 +119,14 @@ std::string Recorder::refusal(const RecordRequest& request) {
   const fs::path path(request.path);
   std::error_code ec;
   if (request.path.empty()) return "recorder: no file name";
-  if (!request.overwrite && fs::exists(fs::symlink_status(path, ec)))
-    return "recorder: " + request.path +
-           " exists; a take is never overwritten (choose another name, or --overwrite)";
+  if (!request.overwrite) {
+    const std::string existing = existing_take_file(path);
+    if (existing == request.path)
+      return "recorder: " + request.path + " exists; a take is never overwritten";
+    if (!existing.empty())
+      return "recorder: " + existing + " exists (a file of the take " + request.path +
+             "); a take is never overwritten";
+  }
   if (const fs::path folder = path.parent_path(); !folder.empty() && !fs::is_directory(folder, ec))
     return "recorder: cannot record to " + request.path + ": the folder " + folder.string() +
            " does not exist";
@@ -161,7 +174,8 @@ Recorder::Take* Recorder::open_take(std::uint32_t avatar, std::uint32_t part, st
   text += "\nFrame Time: ";
   const std::size_t time_offset = text.size();
   std::string time =
-      frame_time_text(request_.frame_time > 0.0 ? request_.frame_time : kDefaultFrameTime);
+      frame_time_text(request_.frame_time > 0.0 ? request_.frame_time
+                                                 : request_.fallback_frame_time);
   time.resize(kFrameTimeFieldWidth, ' ');
   text += time;
   text += '\n';
@@ -188,7 +202,8 @@ Recorder::Take* Recorder::take_for(std::uint32_t avatar, std::size_t values) {
 }
 
 void Recorder::append(std::uint32_t avatar, std::span<const float> values, std::int64_t time_ns,
-                      std::string_view text_values) {
+                      std::string_view text_values,
+                      std::optional<std::uint32_t> sender_frame) {
   if (!active_) return;
   Take* take = take_for(avatar, values.size());
   if (!take) {
@@ -218,7 +233,7 @@ void Recorder::append(std::uint32_t avatar, std::span<const float> values, std::
   ++take->frames;
   ++frames_;
   if (time_ns != 0) {
-    take->rate.add(time_ns);
+    take->rate.add(time_ns, sender_frame ? *sender_frame : take->frames);
     if (first_ns_ == 0) first_ns_ = time_ns;
     last_ns_ = time_ns;
     if (last_flush_ns_ == 0) last_flush_ns_ = time_ns;
@@ -228,6 +243,7 @@ void Recorder::append(std::uint32_t avatar, std::span<const float> values, std::
 
 double Recorder::frame_time_of(const Take& t) const {
   if (request_.frame_time > 0.0) return request_.frame_time;
+  if (!t.rate.measured()) return request_.fallback_frame_time;
   return snap_frame_time(t.rate.frame_time());
 }
 
@@ -277,6 +293,10 @@ TakeStatus Recorder::take_status(std::size_t i) const {
   s.overflow = t.overflow;
   s.lost = r.frames_lost;
   s.frame_time = frame_time_of(t);
+  s.rate_measured = request_.frame_time > 0.0 || t.rate.measured();
+  s.slowest_hz = t.rate.slowest_hz();
+  s.fastest_hz = t.rate.fastest_hz();
+  s.rate_changed = t.rate.rate_changed();
   s.created = r.created;
   s.open = t.open;
   s.closed = r.closed;

@@ -1,8 +1,8 @@
 // Lossless recording of a live stream: every avatar to its own take file (take.bvh,
 // take.avatar<k>.bvh; a layout change opens take.part2.bvh ...), text values with the
 // sender's own decimals, binary values bit-exact. Lines are formatted on the network
-// thread and written by a TakeWriter thread; "Frames:" and "Frame Time:" (the median
-// inter-arrival, measured from the stream) are patched at every block, so a killed process
+// thread and written by a TakeWriter thread; "Frames:" and "Frame Time:" (the sender's rate,
+// measured over the take by a RateEstimator) are patched at every block, so a killed process
 // leaves takes that play at the stream's rate.
 #pragma once
 #include <array>
@@ -19,6 +19,7 @@
 #include "stream/model/frame.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/model/skeleton.h"
+#include "stream/net/rate_estimator.h"
 #include "stream/net/take_writer.h"
 
 namespace mocap {
@@ -42,6 +43,8 @@ struct RecordRequest {
   EulerOrder order = EulerOrder::YXZ;
   std::optional<Skeleton> generic_header;
   double frame_time = 0.0;  // > 0: written as is; 0: measured from the stream
+  // Written while the stream's rate cannot be measured (every frame in one burst, too few).
+  double fallback_frame_time = 1.0 / 60.0;
   bool overwrite = false;   // replace existing files (otherwise an existing path is refused)
 };
 
@@ -55,6 +58,10 @@ std::string take_path(const std::string& base, std::uint32_t avatar, std::uint32
 // reused. Empty if 1000 names are taken.
 std::string new_take_path(const std::string& folder, std::time_t now);
 
+// The path of a take name typed by the operator: a bare name goes into `folder` (the takes
+// folder), a name with a folder goes where it says; ".bvh" is added when it has no extension.
+std::string typed_take_path(const std::string& typed, const std::string& folder);
+
 // One take file, as the status shows it. Trivially copyable.
 struct TakeStatus {
   std::uint32_t avatar = 0;
@@ -65,7 +72,10 @@ struct TakeStatus {
   std::uint64_t frames_on_disk = 0;  // written and counted in "Frames:"
   std::uint64_t overflow = 0;        // refused: the write queue was full
   std::uint64_t lost = 0;            // queued but not written (a write error)
-  double frame_time = 0.0;           // what "Frame Time:" says (0: not measured yet)
+  double frame_time = 0.0;           // what "Frame Time:" says
+  bool rate_measured = false;        // frame_time is the stream's (else the fallback)
+  double slowest_hz = 0.0, fastest_hz = 0.0;  // over the take's blocks (0: none complete)
+  bool rate_changed = false;         // they differ by more than RateEstimator::kChangeRatio
   bool created = false;              // the file exists
   bool open = false;                 // still receiving frames
   bool closed = false;               // closed, everything written
@@ -102,10 +112,14 @@ class Recorder {
   // One frame of `avatar`, stamped `time_ns` (steady clock; 0: unknown). `text_values`:
   // the value tokens of a text frame as the sender wrote them (written verbatim, one space
   // apart), empty for a binary frame (its floats are written in shortest round-trip form).
+  // `sender_frame`: the sender's frame index, when it sends one (the rate is measured
+  // against it, so lost frames do not read as a slower rate).
   void append(std::uint32_t avatar, std::span<const float> values, std::int64_t time_ns,
-              std::string_view text_values = {});
+              std::string_view text_values = {}, std::optional<std::uint32_t> sender_frame = {});
   void append(const Frame& frame) {
-    append(frame.avatar_index, frame.view(), frame.receive_time_ns, frame.text_values);
+    append(frame.avatar_index, frame.view(), frame.receive_time_ns, frame.text_values,
+           frame.sender_frame_index ? std::optional<std::uint32_t>(frame.frame_index)
+                                    : std::nullopt);
   }
   // Hands buffered lines to the writer when the last hand-off is older than the interval.
   void flush_if_due(std::int64_t now_ns);
@@ -135,19 +149,6 @@ class Recorder {
   static constexpr std::size_t kFrameTimeFieldWidth = 16;
 
  private:
-  // The last 257 arrival times of one avatar: the frame time is the median over them of
-  // the mean gap in 8-frame spans (robust to pauses and to frames that arrive in bursts).
-  class RateEstimator {
-   public:
-    void add(std::int64_t t_ns);
-    double frame_time() const;  // 0 until 9 times are known
-    void clear() { count_ = 0; }
-
-   private:
-    static constexpr std::size_t kTimes = 257, kSpan = 8;
-    std::array<std::int64_t, kTimes> times_{};
-    std::size_t head_ = 0, count_ = 0;
-  };
   struct Take {
     int id = -1;  // TakeWriter's
     std::uint32_t avatar = 0, part = 1;
@@ -174,8 +175,8 @@ class Recorder {
   std::int64_t first_ns_ = 0, last_ns_ = 0, last_flush_ns_ = 0;
 };
 
-// Snaps a measured frame time to 1/rate for a usual rate (24, 25, 30, 50, 60, 90, 100,
-// 120, 125, 240 Hz) when within 2 %; otherwise returns it unchanged.
+// Snaps a measured frame time to 1/rate for a usual rate (24, 25, 30, 50, 60, 90, 96, 100,
+// 120, 125, 240 Hz) when within 0.5 %; otherwise returns it unchanged.
 double snap_frame_time(double measured);
 
 }  // namespace mocap

@@ -174,21 +174,15 @@ TEST_CASE("an existing take is never overwritten without overwrite") {
   CHECK_FALSE(rec.start(nowhere));
   CHECK(rec.error().find("does not exist") != std::string::npos);
 
-  // An avatar's file in the way is refused when that avatar's first frame comes.
+  // An avatar's file in the way is refused before anything is received or created.
   { std::ofstream(dir / "other.avatar1.bvh", std::ios::binary) << "keep me\n"; }
   RecordRequest o;
   o.path = (dir / "other.bvh").string();
-  REQUIRE(rec.start(o));
-  const std::vector<float> v(180, 1.0f);
-  rec.append(0, v, 1'000'000'000);
-  rec.append(1, v, 1'000'000'000);
-  rec.stop();
-  rec.wait();
-  REQUIRE(rec.take_count() == 2);
-  CHECK(rec.take_status(0).ok());
-  CHECK_FALSE(rec.take_status(1).ok());
-  CHECK(std::string(rec.take_status(1).error.data()).find("File exists") != std::string::npos);
+  CHECK_FALSE(rec.start(o));
+  CHECK(rec.error().find("other.avatar1.bvh exists") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "other.bvh"));
   CHECK(slurp(dir / "other.avatar1.bvh") == "keep me\n");
+  const std::vector<float> v(180, 1.0f);
 
   r.overwrite = true;
   REQUIRE(rec.start(r));

@@ -61,6 +61,50 @@ TEST_CASE("new_take_path: the local time, then -2, -3 ... while any file of that
   CHECK(!Recorder::refusal(r).empty());
 }
 
+TEST_CASE("a take whose .avatar1 or .part2 file exists is refused before anything is created") {
+  const fs::path dir = test::output_dir() / "take_refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RecordRequest r;
+  r.path = (dir / "session.bvh").string();
+  CHECK(Recorder::refusal(r).empty());
+  for (const char* other : {"session.avatar1.bvh", "session.part2.bvh", "session.avatar3.part2.bvh"}) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    touch(dir / other);
+    const std::string why = Recorder::refusal(r);
+    INFO(other << ": " << why);
+    CHECK(why.find((dir / other).string() + " exists") != std::string::npos);
+    CHECK(why.find(r.path) != std::string::npos);
+    Recorder rec;
+    CHECK_FALSE(rec.start(r));
+    CHECK(rec.error() == why);
+    // Nothing was created: only the file that was there.
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+    r.overwrite = true;
+    CHECK(Recorder::refusal(r).empty());
+    r.overwrite = false;
+  }
+  // Names that only look alike are no file of the take.
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* other : {"session.avatar.bvh", "session.part2x.bvh", "session.notes.bvh",
+                            "session-2.bvh", "session.avatar1.txt"})
+    touch(dir / other);
+  CHECK(Recorder::refusal(r).empty());
+}
+
+TEST_CASE("typed_take_path: a bare name goes into the takes folder, a path where it says") {
+  const std::string folder = (fs::path("home") / "mocap-takes").string();
+  CHECK(typed_take_path("hero", folder) == (fs::path(folder) / "hero.bvh").string());
+  CHECK(typed_take_path("hero.bvh", folder) == (fs::path(folder) / "hero.bvh").string());
+  CHECK(typed_take_path((fs::path("elsewhere") / "hero.bvh").string(), folder) ==
+        (fs::path("elsewhere") / "hero.bvh").string());
+  const std::string absolute = (test::output_dir() / "x" / "hero").string();
+  CHECK(typed_take_path(absolute, folder) == absolute + ".bvh");
+  CHECK(typed_take_path("hero", "") == "hero.bvh");
+}
+
 TEST_CASE("expand_home: a leading ~ is the home folder, anything else is kept") {
   const char* home = std::getenv("HOME");
   if (!home || !home[0]) {
