@@ -77,6 +77,12 @@ if(MOCAP_BUILD_TESTS)
                      $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
     set_tests_properties("golden: window: every short key tap counts at 10 fps" PROPERTIES
       LABELS golden TIMEOUT 60 PASS_REGULAR_EXPRESSION "PASS: every tap counted")
+    # Q during a take asks before it quits, in the real window under Xvfb (xdotool).
+    add_test(NAME "golden: window: Q during a take asks, Esc keeps recording"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/window_quit_test.sh
+                     $<TARGET_FILE:mocap-viewer> ${CMAKE_CURRENT_BINARY_DIR}/output)
+    set_tests_properties("golden: window: Q during a take asks, Esc keeps recording" PROPERTIES
+      LABELS golden TIMEOUT 180 PASS_REGULAR_EXPRESSION "PASS: Q during a take asks")
     # The Open dialog from the keyboard alone, in the real window under Xvfb (xdotool); each
     # key waits for the state the window reports, not for a guessed time.
     add_test(NAME "golden: window: the Open dialog works from the keyboard"

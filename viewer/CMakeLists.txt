@@ -16,7 +16,8 @@ add_library(mocap_viewer STATIC
   panels/connection_panel.cpp panels/live_banner.cpp panels/settings_panel.cpp
   panels/status_line.cpp panels/help_panel.cpp panels/bone_table.cpp
   panels/timeline_panel.cpp panels/curves_panel.cpp
-  dialogs/file_menu.cpp dialogs/open_dialog.cpp dialogs/export_dialog.cpp)
+  dialogs/file_menu.cpp dialogs/open_dialog.cpp dialogs/export_dialog.cpp
+  dialogs/quit_dialog.cpp)
 target_include_directories(mocap_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_viewer PUBLIC mocap_model mocap_analysis mocap_imgui mocap_glad glfw
                                    PkgConfig::OSMESA mocap_shaders PRIVATE mocap_warnings)

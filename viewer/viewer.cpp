@@ -162,6 +162,10 @@ void Viewer::draw_panels(Scene& scene, const ConnectionView& connection) {
   if (open.help) HelpPanel::draw(ctx);
   layout_.draw_splitters();
   file_menu_.draw_popups(ctx);
+  // Q, File > Quit or the window's close box: asked first while a take is recorded.
+  const bool asked = requests_.quit || backend_.should_close();
+  requests_.quit = !backend_.interactive() ? asked : quit_dialog_.draw(ctx, asked);
+  if (asked && !requests_.quit) backend_.cancel_close();
 }
 
 const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
@@ -208,7 +212,6 @@ const UiRequests& Viewer::frame(Scene& scene, const ConnectionView& connection,
   timings_.present_ms = ms_between(t_gl, t_end);
   timings_.total_ms = ms_between(t0, t_end);
   ++frame_number_;
-  if (backend_.should_close()) requests_.quit = true;
   return requests_;
 }
 
@@ -226,6 +229,10 @@ std::string Viewer::ui_state() const {
     s += " folder=" + open.folder() + " highlight=" + open.highlighted();
   }
   s += " panels=" + panels_to_list(settings_.panels);
+  s += " quit=" + std::string(quit_dialog_.asking() ? "asking" : "no");
+  if (quit_dialog_.asking())
+    s += " stop_button=" + std::to_string(static_cast<int>(quit_dialog_.stop_button_x())) + "," +
+         std::to_string(static_cast<int>(quit_dialog_.stop_button_y()));
   return s;
 }
 

@@ -20,6 +20,7 @@
 #include "viewer/camera/camera_rig.h"
 #include "viewer/layout.h"
 #include "viewer/dialogs/file_menu.h"
+#include "viewer/dialogs/quit_dialog.h"
 #include "viewer/panels/bone_table.h"
 #include "viewer/panels/connection_panel.h"
 #include "viewer/panels/curves_panel.h"
@@ -125,6 +126,7 @@ class Viewer {
   TimelinePanel timeline_;
   CurvesPanel curves_;
   FileMenu file_menu_;
+  QuitDialog quit_dialog_;
 };
 
 // Writes RGBA rows (top row first) as a PNG. False and `error` on failure.

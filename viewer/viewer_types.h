@@ -101,7 +101,14 @@ struct ConnectionView {
   double record_elapsed_s = 0.0;
   std::uint64_t record_frames = 0;
   std::string record_error;
-  std::string last_take;  // the last finished recording: the panel offers to open it
+  std::string record_refused;  // why the last Start did not start (an existing file, no folder)
+  std::string last_take;       // the last finished recording: the panel offers to open it
+  // What the last finished recording saved, said where the operator looks after Stop.
+  std::uint64_t last_take_frames = 0;  // avatar 0's
+  double last_take_seconds = 0.0;
+  double last_take_hz = 0.0;
+  bool last_take_rate_measured = true;
+  int last_take_avatars = 0;
   // Sensors the health check flags, so the operator sees at once which one to check.
   struct SensorFlag {
     int avatar = 0;

@@ -4,6 +4,7 @@
 #include "app/session/live_source.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -193,10 +194,14 @@ void LiveSource::handle(const viewer::UiRequests& req, const viewer::ViewerSetti
     RecordRequest r;
     r.path = req.record_path;
     r.overwrite = overwrite_;
+    std::error_code ec;
     if (r.path.empty()) {  // no name given: a new one, never an existing take's
-      std::error_code ec;
       if (!takes_dir_.empty()) std::filesystem::create_directories(takes_dir_, ec);
       r.path = new_take_path(takes_dir_.string(), std::time(nullptr));
+    } else {
+      r.path = typed_take_path(r.path, takes_dir_.string());
+      if (!takes_dir_.empty() && std::filesystem::path(r.path).parent_path() == takes_dir_)
+        std::filesystem::create_directories(takes_dir_, ec);
     }
     r.variant = settings.variant;
     r.order = settings.order;
@@ -397,7 +402,13 @@ void LiveSource::fill_recording_view(const RecorderStatus& r, viewer::Connection
   if (r.path[0]) v.record_path.assign(r.path.data());
   v.record_elapsed_s = r.elapsed_s;
   v.record_frames = r.frames_written;
-  v.record_error.assign(r.error.data());
+  // A Start that created nothing was refused: said beside the Start button, not as a failure.
+  const bool refused = r.error[0] != '\0' && !v.recording && r.take_count == 0 &&
+                       r.frames_written == 0 && !r.finishing;
+  std::string_view error(r.error.data());
+  if (error.starts_with("recorder: ")) error.remove_prefix(10);
+  v.record_refused.assign(refused ? error : std::string_view());
+  v.record_error.assign(refused ? std::string_view() : std::string_view(r.error.data()));
   if (r.overflow > 0) {
     char words[96];
     const int n =
@@ -406,9 +417,32 @@ void LiveSource::fill_recording_view(const RecorderStatus& r, viewer::Connection
     v.record_error.append(words, static_cast<std::size_t>(std::clamp(n, 0, 95)));
   }
   if (was_recording_ && !v.recording && !r.finishing && r.frames_written > 0 && r.error[0] == '\0')
-    last_take_.assign(r.path.data());
+    remember_last_take(r);
   was_recording_ = v.recording || r.finishing;
-  v.last_take = last_take_;
+  v.last_take = last_take_.path;
+  v.last_take_frames = last_take_.frames;
+  v.last_take_seconds = last_take_.seconds;
+  v.last_take_hz = last_take_.hz;
+  v.last_take_rate_measured = last_take_.rate_measured;
+  v.last_take_avatars = last_take_.avatars;
+}
+
+void LiveSource::remember_last_take(const RecorderStatus& r) {
+  last_take_ = LastTake{};
+  last_take_.path.assign(r.path.data());
+  std::uint32_t avatars_seen = 0;  // a bit per avatar
+  for (std::uint32_t i = 0; i < r.take_count; ++i) {
+    const TakeStatus& t = r.takes[i];
+    if (t.avatar < 32) avatars_seen |= 1u << t.avatar;
+    if (t.avatar != 0) continue;
+    last_take_.frames += t.frames_on_disk;
+    last_take_.seconds += static_cast<double>(t.frames_on_disk) * t.frame_time;
+    if (t.part == 1) {
+      last_take_.hz = t.frame_time > 0.0 ? 1.0 / t.frame_time : 0.0;
+      last_take_.rate_measured = t.rate_measured;
+    }
+  }
+  last_take_.avatars = std::popcount(avatars_seen);
 }
 
 bool LiveSource::wait_for_frames(viewer::Scene& scene, const viewer::ViewerSettings& settings,

@@ -99,7 +99,9 @@ class LiveSource {
   void handle(const viewer::UiRequests& requests, const viewer::ViewerSettings& settings);
   // Stops driving the scene (a file was opened); the connection stays as it is.
   void release_scene() { drives_scene_ = false; }
-  bool drives_scene() const { return drives_scene_; }
+  // Once its first frame has replaced what the scene showed: until then a file keeps
+  // playing while the sender is connected to or retried.
+  bool drives_scene() const { return drives_scene_ && !take_over_; }
   bool demo() const { return demo_ != nullptr; }
   // "live HOST:PORT" or "demo": the status line's source.
   std::string source_text() const;
@@ -139,7 +141,15 @@ class LiveSource {
   std::uint64_t connects_seen_ = 0;
   std::uint32_t layout_count_ = ~std::uint32_t{0};
   bool was_recording_ = false;
-  std::string last_take_;
+  struct LastTake {
+    std::string path;
+    std::uint64_t frames = 0;
+    double seconds = 0.0, hz = 0.0;
+    bool rate_measured = true;
+    int avatars = 0;
+  };
+  void remember_last_take(const RecorderStatus& r);
+  LastTake last_take_;
 };
 
 }  // namespace mocap::app

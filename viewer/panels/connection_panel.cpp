@@ -119,6 +119,15 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
       ctx.requests.record_start = true;
       ctx.requests.record_path = record_buffer_;
     }
+    if (!c.record_refused.empty()) {
+      // Beside the button that was pressed, so a refused take is no dead button.
+      const bool exists = c.record_refused.find(" exists") != std::string::npos;
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.35f, 1));
+      ImGui::TextWrapped("Not started: %s.%s", c.record_refused.c_str(),
+                         exists ? " Type another name, or empty \"record to\" for a new take."
+                                : "");
+      ImGui::PopStyleColor();
+    }
   } else {
     if (ImGui::Button("Stop recording", ImVec2(130, 0))) ctx.requests.record_stop = true;
     flow(ImGui::CalcTextSize("REC 00:00:00  00000 frames").x);
@@ -145,6 +154,26 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
                            sizeof takes_buffer_);
   takes_editing_ = ImGui::IsItemActive();
   if (ImGui::IsItemDeactivatedAfterEdit()) ctx.requests.takes_dir = takes_buffer_;
+  draw_last_take(ctx);
+}
+
+// After Stop, under the record fields: what was saved, and the take to review.
+void ConnectionPanel::draw_last_take(PanelContext& ctx) {
+  const ConnectionView& c = ctx.connection;
+  if (!c.recording && !c.last_take.empty()) {
+    const auto s = static_cast<long long>(c.last_take_seconds + 0.5);
+    char rate[48];
+    if (c.last_take_rate_measured)
+      std::snprintf(rate, sizeof rate, "%.4g Hz", c.last_take_hz);
+    else
+      std::snprintf(rate, sizeof rate, "%.4g Hz (rate not measured)", c.last_take_hz);
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.9f, 0.55f, 1));
+    ImGui::TextWrapped("saved %s: %llu frames, %lld:%02lld, %s, %d avatar%s", c.last_take.c_str(),
+                       static_cast<unsigned long long>(c.last_take_frames), s / 60, s % 60, rate,
+                       c.last_take_avatars, c.last_take_avatars == 1 ? "" : "s");
+    ImGui::PopStyleColor();
+    if (ImGui::Button("Open take")) ctx.requests.open_take = c.last_take;
+  }
 }
 
 void ConnectionPanel::draw_live_state(const ConnectionView& c) {
@@ -217,20 +246,13 @@ void ConnectionPanel::draw_sensor_flags(const ConnectionView& c) {
   }
 }
 
-// Below the sensors: a failed recording, and the last take to open.
+// Below the sensors: a recording that failed.
 void ConnectionPanel::draw_recording_details(PanelContext& ctx) {
   const ConnectionView& c = ctx.connection;
   if (!c.record_error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.35f, 1));
     ImGui::TextWrapped("recording failed: %s", c.record_error.c_str());
     ImGui::PopStyleColor();
-  }
-  if (!c.recording && !c.last_take.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("last take: %s (%llu frames)", c.last_take.c_str(),
-                       static_cast<unsigned long long>(c.record_frames));
-    ImGui::PopStyleColor();
-    if (ImGui::Button("Open take")) ctx.requests.open_take = c.last_take;
   }
 }
 

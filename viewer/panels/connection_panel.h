@@ -16,6 +16,7 @@ class ConnectionPanel {
   void draw_record_bar(PanelContext& ctx);
   void draw_endpoint(PanelContext& ctx);
   void draw_recording_details(PanelContext& ctx);
+  void draw_last_take(PanelContext& ctx);
 
   char host_buffer_[128] = "127.0.0.1";
   int port_value_ = 7001;

@@ -123,6 +123,7 @@ class WindowBackend final : public RenderBackend {
   void poll_events() override { glfwPollEvents(); }
   bool should_close() const override { return glfwWindowShouldClose(window_) != 0; }
   void request_close() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+  void cancel_close() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
   void present() override { glfwSwapBuffers(window_); }
   bool interactive() const override { return true; }
   bool focused() const override { return glfwGetWindowAttrib(window_, GLFW_FOCUSED) != 0; }

@@ -20,6 +20,7 @@ class RenderBackend {
   virtual void poll_events() = 0;
   virtual bool should_close() const = 0;
   virtual void request_close() = 0;
+  virtual void cancel_close() {}  // the close box was pressed, but the program goes on
   // Ends a frame: swaps the window's buffers, or finishes rendering into the offscreen buffer.
   virtual void present() = 0;
   virtual bool interactive() const = 0;
