@@ -98,6 +98,7 @@ struct PlaybackView {
 
 // A file opening in the background and the outcome of the last file action (filled by the app).
 struct FileView {
+  std::string path;  // the open take, as opened (empty: none); exports are named after it
   bool loading = false;
   float progress = 0.0f;  // 0..1 of the file read
   std::string loading_path;

@@ -186,6 +186,7 @@ void install_clip(viewer::Scene& scene, PlaybackSource& playback, Clip clip, std
   avatar.name = fs_path.stem().string();
   avatar.set_skeleton(clip.skeleton);
   scene.source = "file " + fs_path.filename().string();
+  scene.file.path = path;
   const int joints = static_cast<int>(avatar.skeleton.joints.size());
   if (scene.selected_avatar == 0 && scene.selected_joint >= joints) scene.selected_joint = -1;
   if (scene.trail.avatar == 0 && scene.trail.joint >= joints) scene.trail.joint = -1;

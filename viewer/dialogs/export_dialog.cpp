@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <glm/vec2.hpp>
+#include <system_error>
 
 #include "viewer/camera/camera_rig.h"
 #include "viewer/dialogs/export_dialog.h"
@@ -23,6 +25,7 @@ void ExportDialog::draw(PanelContext& ctx) {
   const ImVec2 centre(display.x * 0.5f, display.y * 0.5f);
   if (requested_) {
     requested_ = false;
+    name_after_take(scene.file.path);
     ImGui::OpenPopup("Export");
   }
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
@@ -66,30 +69,81 @@ void ExportDialog::draw(PanelContext& ctx) {
       draw_clip_options(ctx);
     }
     if (ImGui::Button("Export")) {
-      if (kind_ == kScreenshot) {
-        ctx.screenshot_request = screenshot_buffer_;  // next frame, without this dialog
-      } else if (kind_ == kCsv) {
-        ctx.requests.export_csv = UiRequests::CsvExport{csv_buffer_, whole_clip_, positions_};
+      std::error_code ec;
+      if (std::filesystem::exists(std::filesystem::path(target()), ec)) {
+        ImGui::OpenPopup("Replace the file?");
       } else {
-        UiRequests::ClipExport e;
-        e.contact_sheet = kind_ == kSheet;
-        e.path = e.contact_sheet ? sheet_buffer_ : clip_buffer_;
-        e.fps = clip_fps_;
-        e.count = sheet_count_;
-        e.panels = clip_panels_;
-        const glm::ivec2 fallback =
-            e.contact_sheet ? glm::ivec2(320, 180)
-                            : glm::ivec2(static_cast<int>(display.x), static_cast<int>(display.y));
-        e.width = clip_size_[0] > 0 ? clip_size_[0] : fallback.x;
-        e.height = clip_size_[1] > 0 ? clip_size_[1] : fallback.y;
-        e.orbit = ctx.camera.free_view();
-        ctx.requests.export_clip = e;
+        submit(ctx);
+        ImGui::CloseCurrentPopup();
       }
-      ImGui::CloseCurrentPopup();
+    }
+    if (ImGui::BeginPopupModal(
+            "Replace the file?", nullptr,
+            ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+      ImGui::Text("%s already exists.", target());
+      bool close_export = false;
+      if (ImGui::Button("Replace it")) {
+        submit(ctx);
+        close_export = true;
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Keep it (choose another name)")) ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+      if (close_export) ImGui::CloseCurrentPopup();  // the Export dialog too
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
+  }
+}
+
+const char* ExportDialog::target() const {
+  switch (kind_) {
+    case kScreenshot:
+      return screenshot_buffer_;
+    case kCsv:
+      return csv_buffer_;
+    case kClip:
+      return clip_buffer_;
+    default:
+      return sheet_buffer_;
+  }
+}
+
+void ExportDialog::name_after_take(const std::string& take) {
+  if (take.empty() || take == named_after_) return;
+  named_after_ = take;
+  std::filesystem::path stem(take);
+  stem.replace_extension();
+  const std::string base = stem.string();
+  std::snprintf(screenshot_buffer_, sizeof screenshot_buffer_, "%s.png", base.c_str());
+  std::snprintf(csv_buffer_, sizeof csv_buffer_, "%s-%s.csv", base.c_str(),
+                positions_ ? "positions" : "angles");
+  std::snprintf(clip_buffer_, sizeof clip_buffer_, "%s.mp4", base.c_str());
+  std::snprintf(sheet_buffer_, sizeof sheet_buffer_, "%s-sheet.png", base.c_str());
+}
+
+void ExportDialog::submit(PanelContext& ctx) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  if (kind_ == kScreenshot) {
+    ctx.screenshot_request = screenshot_buffer_;  // next frame, without this dialog
+  } else if (kind_ == kCsv) {
+    ctx.requests.export_csv = UiRequests::CsvExport{csv_buffer_, whole_clip_, positions_};
+  } else {
+    UiRequests::ClipExport e;
+    e.contact_sheet = kind_ == kSheet;
+    e.path = e.contact_sheet ? sheet_buffer_ : clip_buffer_;
+    e.fps = clip_fps_;
+    e.count = sheet_count_;
+    e.panels = clip_panels_;
+    const glm::ivec2 fallback =
+        e.contact_sheet ? glm::ivec2(320, 180)
+                        : glm::ivec2(static_cast<int>(display.x), static_cast<int>(display.y));
+    e.width = clip_size_[0] > 0 ? clip_size_[0] : fallback.x;
+    e.height = clip_size_[1] > 0 ? clip_size_[1] : fallback.y;
+    e.orbit = ctx.camera.free_view();
+    ctx.requests.export_clip = e;
   }
 }
 

@@ -1,6 +1,8 @@
 // File > Export: a screenshot, a CSV table, a clip (MP4, GIF, WebM) or a contact sheet of
 // the open take with the view as it is.
 #pragma once
+#include <string>
+
 #include "viewer/panels/panel.h"
 
 namespace mocap::viewer {
@@ -13,7 +15,13 @@ class ExportDialog {
 
  private:
   void draw_clip_options(PanelContext& ctx);
+  // The default paths: beside the open take, after its name (once per take; edits stay).
+  void name_after_take(const std::string& take);
+  // The path the Export button writes to (the kind chosen).
+  const char* target() const;
+  void submit(PanelContext& ctx);
   bool requested_ = false;
+  std::string named_after_;  // the take the default paths were made from
   int kind_ = kScreenshot;
   char screenshot_buffer_[1024] = "mocap-viewer.png";
   char csv_buffer_[1024] = "angles.csv";
