@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "stream/model/pose.h"
+
 namespace mocap {
 std::string_view to_string(BoneHealth health) {
   switch (health) {
@@ -19,11 +21,12 @@ std::string_view to_string(BoneHealth health) {
 }
 
 SensorHealth::SensorHealth(const StreamLayout& layout, const SensorHealthOptions& options)
-    : layout_(layout), options_(options) {
-  const Skeleton skeleton = neuron_skeleton(layout);
-  const std::size_t first = layout.reference ? 1 : 0;
+    : layout_(layout),
+      options_(options),
+      skeleton_(neuron_skeleton(layout)),
+      first_bone_joint_(layout.reference ? 1 : 0) {
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    const Joint& joint = skeleton.joints[first + b];
+    const Joint& joint = skeleton_.joints[first_bone_joint_ + b];
     std::size_t k = 0;
     while (k < joint.channels.size() && !is_rotation(joint.channels[k])) ++k;
     rotation_value_[b] = joint.first_value + k;  // the three rotation channels follow
@@ -124,16 +127,14 @@ void SensorHealth::judge(double now) {
 
 bool SensorHealth::feed(std::span<const float> values, double now) {
   if (values.size() != layout_.value_count() || !std::isfinite(now)) return false;
-  Axis axes[3];
-  axes_of(layout_.order, axes);
   if (have_previous_ && now < previous_time_) {
     reset();  // the clock went backward: start over rather than misjudge
   }
   bool judge_jumps = false;
   const double dt = frame_interval(now, judge_jumps);
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    const float* a = values.data() + rotation_value_[b];
-    track(bones_[b], a, compose_euler<glm::quat>(axes, a), now, dt, judge_jumps);
+    const glm::quat q = joint_rotation<glm::quat>(skeleton_.joints[first_bone_joint_ + b], values);
+    track(bones_[b], values.data() + rotation_value_[b], q, now, dt, judge_jumps);
   }
   judge(now);
   have_previous_ = true;

@@ -79,6 +79,9 @@ class SensorHealth {
 
   StreamLayout layout_;
   SensorHealthOptions options_;
+  // The layout's skeleton: a bone's rotation is its joint's, composed as FK composes it.
+  Skeleton skeleton_;
+  std::size_t first_bone_joint_ = 0;  // the joint of bone 0 (1 with a Reference root)
   std::array<std::size_t, kNeuronBoneCount> rotation_value_{};  // index of the 3 angles
   std::array<Bone, kNeuronBoneCount> bones_{};
   std::array<std::string, kNeuronBoneCount> labels_;

@@ -75,8 +75,10 @@ glm::quat axis_quaternion(Axis axis, float degrees) {
 glm::mat3 euler_to_matrix(EulerOrder order, float a0, float a1, float a2) {
   Axis axes[3];
   axes_of(order, axes);
+  const Channel channels[3] = {rotation_channel(axes[0]), rotation_channel(axes[1]),
+                               rotation_channel(axes[2])};
   const float degrees[3] = {a0, a1, a2};
-  return compose_euler<glm::mat3>(axes, degrees);
+  return compose_rotation_channels<glm::mat3>(channels, degrees);
 }
 
 }  // namespace mocap

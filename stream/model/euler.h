@@ -1,8 +1,11 @@
 // Euler rotation orders and the rotation a joint's rotation channels describe.
 #pragma once
+#include <cstddef>
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <optional>
+#include <span>
 #include <string_view>
 
 namespace mocap {
@@ -29,42 +32,51 @@ glm::mat3 axis_rotation(Axis axis, float degrees);
 // The same rotation as a quaternion.
 glm::quat axis_quaternion(Axis axis, float degrees);
 
-// The one Euler composition: rotations about axes in listed (channel) order compose
-// intrinsically, R = R(first) * R(second) * ...; FK (a matrix), interpolation and sensor
-// health (quaternions) and euler_to_matrix all compose through it, so they cannot drift
-// apart. `Rotation` is glm::mat3 or glm::quat.
-template <class Rotation>
-struct EulerComposition;
-// about(): one axis's rotation; then(): the next channel's, multiplied on the right. The
-// first is taken as it is, not multiplied onto the identity.
-template <>
-struct EulerComposition<glm::mat3> {
-  static glm::mat3 about(Axis axis, float degrees) { return axis_rotation(axis, degrees); }
-  glm::mat3 rotation = glm::mat3(1.0f);
-  bool identity = true;
-  void then(Axis axis, float degrees) {
-    rotation = identity ? about(axis, degrees) : rotation * about(axis, degrees);
-    identity = false;
-  }
+// A BVH channel: a position along, or a rotation about, one axis.
+enum class Channel : unsigned char {
+  Xposition,
+  Yposition,
+  Zposition,
+  Xrotation,
+  Yrotation,
+  Zrotation
 };
-template <>
-struct EulerComposition<glm::quat> {
-  static glm::quat about(Axis axis, float degrees) { return axis_quaternion(axis, degrees); }
-  glm::quat rotation = glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-  bool identity = true;
-  void then(Axis axis, float degrees) {
-    rotation = identity ? about(axis, degrees) : rotation * about(axis, degrees);
-    identity = false;
-  }
-};
-// Three angles about `axes` (an order's axes_of), in channel order: the same product as
-// three then() calls, written out (sensor health composes 59 of these a frame, and the
-// loop through then() measured 1.5x slower).
+inline bool is_rotation(Channel c) {
+  return c >= Channel::Xrotation;
+}
+inline Axis axis_of(Channel c) {
+  return static_cast<Axis>(static_cast<int>(c) % 3);
+}
+inline Channel rotation_channel(Axis axis) {
+  return static_cast<Channel>(static_cast<int>(Channel::Xrotation) + static_cast<int>(axis));
+}
+
+// One axis's rotation as the type the composition below multiplies.
 template <class Rotation>
-Rotation compose_euler(const Axis axes[3], const float degrees[3]) {
-  using C = EulerComposition<Rotation>;
-  return C::about(axes[0], degrees[0]) * C::about(axes[1], degrees[1]) *
-         C::about(axes[2], degrees[2]);
+Rotation rotation_about(Axis axis, float degrees);
+template <>
+inline glm::mat3 rotation_about<glm::mat3>(Axis axis, float degrees) {
+  return axis_rotation(axis, degrees);
+}
+template <>
+inline glm::quat rotation_about<glm::quat>(Axis axis, float degrees) {
+  return axis_quaternion(axis, degrees);
+}
+
+// The one Euler composition: the rotation channels among `channels` (values[k] is the angle
+// of channels[k], in degrees; position channels are skipped) compose intrinsically in
+// listed order, R = R(first) * R(second) * ...; the identity when there are none. FK
+// (glm::mat3), interpolation and sensor health (glm::quat) and euler_to_matrix all call it.
+// The first rotation is taken as it is, not multiplied onto the identity.
+template <class Rotation>
+Rotation compose_rotation_channels(std::span<const Channel> channels, const float* values) {
+  std::size_t k = 0;
+  while (k < channels.size() && !is_rotation(channels[k])) ++k;
+  if (k == channels.size()) return glm::identity<Rotation>();
+  Rotation r = rotation_about<Rotation>(axis_of(channels[k]), values[k]);
+  for (++k; k < channels.size(); ++k)
+    if (is_rotation(channels[k])) r = r * rotation_about<Rotation>(axis_of(channels[k]), values[k]);
+  return r;
 }
 // R = R(a0) * R(a1) * R(a2) for angles given in channel order.
 glm::mat3 euler_to_matrix(EulerOrder order, float a0_deg, float a1_deg, float a2_deg);

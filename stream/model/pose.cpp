@@ -17,19 +17,15 @@ void Pose::resize(const Skeleton& skeleton) {
 
 glm::mat4 local_transform(const Joint& joint, std::span<const float> values) {
   glm::vec3 t = joint.offset;
-  EulerComposition<glm::mat3> r;
   if (!values.empty()) {
     for (std::size_t k = 0; k < joint.channels.size(); ++k) {
       const Channel c = joint.channels[k];
       const float v = values[joint.first_value + k];
-      if (is_rotation(c)) {
-        r.then(axis_of(c), v);
-      } else {
-        t[static_cast<int>(axis_of(c))] = v;  // a position channel replaces that OFFSET axis
-      }
+      if (!is_rotation(c)) t[static_cast<int>(axis_of(c))] = v;  // replaces that OFFSET axis
     }
   }
-  glm::mat4 m(r.rotation);
+  glm::mat3 r = joint_rotation<glm::mat3>(joint, values);
+  glm::mat4 m(r);
   m[3] = glm::vec4(t, 1.0f);
   return m;
 }
@@ -39,10 +35,9 @@ void evaluate_pose(const Skeleton& skeleton, std::span<const float> values, Pose
   if ((!values.empty() && values.size() != skeleton.values_per_frame) ||
       pose.joint_global.size() != skeleton.joints.size() ||
       pose.end_site_position.size() != skeleton.end_sites.size())
-    throw std::invalid_argument("evaluate_pose: " + std::to_string(values.size()) +
-                                " values for a skeleton of " +
-                                std::to_string(skeleton.values_per_frame) +
-                                " (or a pose sized for another skeleton)");
+    throw std::invalid_argument(
+        "evaluate_pose: " + std::to_string(values.size()) + " values for a skeleton of " +
+        std::to_string(skeleton.values_per_frame) + " (or a pose sized for another skeleton)");
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
     const glm::mat4 local = local_transform(joint, values);

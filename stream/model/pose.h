@@ -25,15 +25,14 @@ struct Pose {
 glm::mat4 local_transform(const Joint& joint, std::span<const float> frame_values);
 
 // A joint's local rotation from its rotation channels (listed order, intrinsic, through
-// EulerComposition); identity for a joint without rotation channels. Any number of rotation
-// channels is accepted. `Rotation` is glm::quat (interpolation) or glm::mat3.
+// compose_rotation_channels); identity for a joint without rotation channels or when
+// `frame_values` is empty (the rest pose). Any number of rotation channels is accepted.
+// `Rotation` is glm::quat (interpolation, sensor health) or glm::mat3 (FK).
 template <class Rotation = glm::quat>
 Rotation joint_rotation(const Joint& joint, std::span<const float> frame_values) {
-  EulerComposition<Rotation> r;
-  for (std::size_t k = 0; k < joint.channels.size(); ++k)
-    if (is_rotation(joint.channels[k]))
-      r.then(axis_of(joint.channels[k]), frame_values[joint.first_value + k]);
-  return r.rotation;
+  if (frame_values.empty()) return glm::identity<Rotation>();
+  return compose_rotation_channels<Rotation>(joint.channels,
+                                             frame_values.data() + joint.first_value);
 }
 
 // Fills `pose` (which must be sized for `skeleton`). `values` may be empty: the rest pose;

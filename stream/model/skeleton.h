@@ -13,13 +13,10 @@
 
 namespace mocap {
 
-enum class Channel : unsigned char { Xposition, Yposition, Zposition, Xrotation, Yrotation, Zrotation };
-
+// Channel, is_rotation and axis_of are in euler.h, beside the composition that reads them.
 std::string_view to_string(Channel c);
 // Case-insensitive ("xrotation" too); nullopt for an unknown name.
 std::optional<Channel> parse_channel(std::string_view text);
-inline bool is_rotation(Channel c) { return c >= Channel::Xrotation; }
-inline Axis axis_of(Channel c) { return static_cast<Axis>(static_cast<int>(c) % 3); }
 
 struct Joint {
   std::string name;
