@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "stream/model/pose.h"
-
 namespace mocap {
 std::string_view to_string(BoneHealth health) {
   switch (health) {
@@ -21,15 +19,15 @@ std::string_view to_string(BoneHealth health) {
 }
 
 SensorHealth::SensorHealth(const StreamLayout& layout, const SensorHealthOptions& options)
-    : layout_(layout),
-      options_(options),
-      skeleton_(neuron_skeleton(layout)),
-      first_bone_joint_(layout.reference ? 1 : 0) {
+    : layout_(layout), options_(options) {
+  const Skeleton skeleton = neuron_skeleton(layout);
+  const std::size_t first = layout.reference ? 1 : 0;
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    const Joint& joint = skeleton_.joints[first_bone_joint_ + b];
+    const Joint& joint = skeleton.joints[first + b];
     std::size_t k = 0;
     while (k < joint.channels.size() && !is_rotation(joint.channels[k])) ++k;
     rotation_value_[b] = joint.first_value + k;  // the three rotation channels follow
+    for (std::size_t i = 0; i < 3; ++i) rotation_channels_[b][i] = joint.channels[k + i];
     const NeuronBone& bone = neuron_bones()[b];
     if (has_sensor(bone)) {
       char text[8];
@@ -133,8 +131,9 @@ bool SensorHealth::feed(std::span<const float> values, double now) {
   bool judge_jumps = false;
   const double dt = frame_interval(now, judge_jumps);
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    const glm::quat q = joint_rotation<glm::quat>(skeleton_.joints[first_bone_joint_ + b], values);
-    track(bones_[b], values.data() + rotation_value_[b], q, now, dt, judge_jumps);
+    const float* angles = values.data() + rotation_value_[b];
+    track(bones_[b], angles, compose_rotation_channels<glm::quat>(rotation_channels_[b], angles),
+          now, dt, judge_jumps);
   }
   judge(now);
   have_previous_ = true;

@@ -79,10 +79,10 @@ class SensorHealth {
 
   StreamLayout layout_;
   SensorHealthOptions options_;
-  // The layout's skeleton: a bone's rotation is its joint's, composed as FK composes it.
-  Skeleton skeleton_;
-  std::size_t first_bone_joint_ = 0;  // the joint of bone 0 (1 with a Reference root)
-  std::array<std::size_t, kNeuronBoneCount> rotation_value_{};  // index of the 3 angles
+  // Each bone's joint's three rotation channels and the index of their angles: composed by
+  // compose_rotation_channels, as FK composes that joint.
+  std::array<std::array<Channel, 3>, kNeuronBoneCount> rotation_channels_{};
+  std::array<std::size_t, kNeuronBoneCount> rotation_value_{};
   std::array<Bone, kNeuronBoneCount> bones_{};
   std::array<std::string, kNeuronBoneCount> labels_;
   std::array<std::size_t, kNeuronBoneCount> flagged_{};
