@@ -128,7 +128,10 @@ int main(int argc, char** argv) {
   };
   mocap::Clip clip;
   try {
-    clip = mocap::read_bvh_file(mocap::platform::utf8_path(c.file), mocap::BvhReadOptions{});
+    // Text frames carry each value exactly as the file writes it; binary ones its floats.
+    mocap::BvhReadOptions read;
+    read.keep_motion_text = o.format == mocap::WireFormat::Text;
+    clip = mocap::read_bvh_file(mocap::platform::utf8_path(c.file), read);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mocap-stream-sim: %s\n", e.what());
     return 1;

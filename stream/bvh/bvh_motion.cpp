@@ -135,6 +135,11 @@ void MotionParser::reserve_frames(std::string_view piece) {
   clip_.values.reserve(p_.capacity * clip_.skeleton.values_per_frame);
   prefer_huge_pages(clip_.values);
   p_.reserved = true;
+  if (options_.keep_motion_text) {
+    // The tokens are never longer than the text left; reserved, so touched only as written.
+    clip_.motion_text.reserve(remaining_);
+    clip_.motion_line_end.reserve(p_.capacity);
+  }
 }
 
 std::size_t MotionParser::feed(std::string_view piece, bool last) {
@@ -180,6 +185,23 @@ void MotionParser::after_line(const Line& l) {
         !options_.progress(static_cast<double>(offset) / static_cast<double>(total_)))
       lex_.fail(p_.line, 1, "cancelled");
   }
+}
+
+// Appends a frame's value tokens, one space apart, to the clip's motion text.
+void MotionParser::keep_text(std::string_view line) {
+  std::string& text = clip_.motion_text;
+  const std::size_t begin = text.size();
+  for (std::size_t i = 0; i < line.size();) {
+    while (i < line.size() && is_motion_separator(line[i])) ++i;
+    std::size_t end = i;
+    while (end < line.size() && !is_motion_separator(line[end])) ++end;
+    if (end > i) {
+      if (text.size() > begin) text += ' ';
+      text.append(line.substr(i, end - i));
+    }
+    i = end;
+  }
+  clip_.motion_line_end.push_back(text.size());
 }
 
 void MotionParser::finish() {
@@ -235,6 +257,7 @@ bool MotionParser::take_line(const Line& l) {
                                ": it lies beyond the declared frame count and may be cut");
       return false;
     }
+    if (options_.keep_motion_text) keep_text(l.text);
     ++p.frame;
   } else if (r.count != 0) {
     if (cut) {

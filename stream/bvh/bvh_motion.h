@@ -59,6 +59,7 @@ class MotionParser {
   // False when the loop must stop (a partial last line dropped while recovering).
   bool take_line(const Line& l);
   void after_line(const Line& l);
+  void keep_text(std::string_view line);
   void grow(const Line& l);
   void check_count();
   [[noreturn]] void fail_value(std::size_t line, std::string_view line_text,

@@ -31,6 +31,9 @@ struct BvhReadOptions {
   // Called now and then while reading motion with the fraction of the text done; return
   // false to cancel (read_bvh then throws BvhError "cancelled").
   std::function<bool(double fraction)> progress;
+  // Also keep every motion line's value tokens as the file wrote them (Clip::motion_text),
+  // for the sender emulator; costs about the motion's bytes of text on top of the floats.
+  bool keep_motion_text = false;
   // read_bvh_file refuses a larger file (a clear error instead of exhausting memory on
   // its float data).
   std::uint64_t max_file_bytes = std::uint64_t{8} << 30;

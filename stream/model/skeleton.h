@@ -56,6 +56,19 @@ struct Clip {
   std::vector<float> values;  // frame_count * skeleton.values_per_frame, frame-major
   // What a lenient read (BvhReadOptions::recover) had to forgive, one sentence each.
   std::vector<std::string> warnings;
+  // The motion lines' own text, kept only when the reader is asked to
+  // (BvhReadOptions::keep_motion_text), so a sender can serve a file's values as written:
+  // each frame's value tokens one space apart, frames back to back, frame i ending at
+  // motion_line_end[i]. Empty otherwise.
+  std::string motion_text;
+  std::vector<std::size_t> motion_line_end;
+
+  bool has_motion_text() const { return motion_line_end.size() == frame_count && frame_count > 0; }
+  // Frame i's value tokens as the file wrote them (has_motion_text() only).
+  std::string_view motion_line(std::size_t i) const {
+    const std::size_t begin = i == 0 ? 0 : motion_line_end[i - 1];
+    return std::string_view(motion_text).substr(begin, motion_line_end[i] - begin);
+  }
 
   std::span<const float> frame(std::size_t i) const {
     const std::size_t n = skeleton.values_per_frame;

@@ -22,7 +22,8 @@ void encode_text(std::span<const float> values, const EncodeOptions& o,
                  std::vector<std::uint8_t>& out) {
   // Worst case per value: "-1.17549435e-38" is 15 characters, plus a space.
   const std::size_t start = out.size();
-  out.resize(start + 16 + o.avatar_name.size() + values.size() * 17 + o.text_terminator.size());
+  out.resize(start + 16 + o.avatar_name.size() + values.size() * 17 + 1 + o.text_values.size() +
+             o.text_terminator.size());
   char* const begin = reinterpret_cast<char*>(out.data() + start);
   char* const end = reinterpret_cast<char*>(out.data() + out.size());
   char* p = std::to_chars(begin, end, o.avatar_index).ptr;
@@ -31,6 +32,10 @@ void encode_text(std::span<const float> values, const EncodeOptions& o,
   for (float v : values) {
     *p++ = ' ';
     p = std::to_chars(p, end, v).ptr;  // shortest form that reads back as the same float
+  }
+  if (!o.text_values.empty()) {
+    *p++ = ' ';
+    p = std::copy(o.text_values.begin(), o.text_values.end(), p);
   }
   p = std::copy(o.text_terminator.begin(), o.text_terminator.end(), p);
   out.resize(start + static_cast<std::size_t>(p - begin));

@@ -20,10 +20,14 @@ struct EncodeOptions {
   // Text only: what follows the last value. Axis Neuron sends " ||\r\n"; other senders
   // " ||\n", "||\n", "  ||\r\n" or a bare "||".
   std::string_view text_terminator = " ||\r\n";
+  // Text only: more values already written as text (tokens one space apart, e.g. a file's
+  // own motion line), sent as they are after `values`.
+  std::string_view text_values;
 };
 
 // Appends one encoded frame of `values` to `out`. Text: "<index> <name> v1 ... vN" then
-// text_terminator, values printed shortest-round-trip (they read back as the same floats);
+// text_terminator, values printed shortest-round-trip (they read back as the same floats),
+// then options.text_values verbatim;
 // binary: the 64-byte header then float32 LE. A decoder takes at most Frame::kMaxValues.
 void encode_frame(std::span<const float> values, const EncodeOptions& options,
                   std::vector<std::uint8_t>& out);

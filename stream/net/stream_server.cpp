@@ -93,6 +93,8 @@ struct StreamServer::Impl {
   std::thread thread;
 
   std::size_t values_in = 0, values_out = 0, prefix = 0;
+  // Text frames carry the clip's own motion text (a file's tokens as written), not floats.
+  bool file_tokens = false;
   std::uint64_t total = 0;  // frames per avatar to send; 0 = endless
   std::uint64_t next_frame = 0;
   Clock::duration period{};
@@ -135,6 +137,9 @@ struct StreamServer::Impl {
     if (options.avatars < 1 || options.avatars > 64)
       throw std::runtime_error("--avatars must be 1..64");
     work.assign(values_out, 0.0f);
+    // A before_encode hook may change the values, which the file's text would not show.
+    file_tokens =
+        options.format == WireFormat::Text && clip.has_motion_text() && !options.before_encode;
     total = options.frames ? options.frames : (options.loop ? 0 : clip.frame_count);
     double rate = options.rate_hz;
     if (!(rate > 0.0)) rate = clip.frame_time > 0.0 ? 1.0 / clip.frame_time : 60.0;
@@ -334,7 +339,12 @@ struct StreamServer::Impl {
       e.with_displacement = values_out == 354 || values_out == 360;
       e.frame_index = static_cast<std::uint32_t>(k);
       const std::size_t before = batch.size();
-      encode_frame(std::span<const float>(work), e, batch);
+      std::span<const float> floats(work);
+      if (file_tokens) {
+        e.text_values = clip.motion_line(src);
+        floats = floats.first(prefix);  // only the reference zeros are printed
+      }
+      encode_frame(floats, e, batch);
       if (udp_socket.is_open()) {
         asio::error_code ignored;  // UDP is fire and forget, as Axis Neuron does it
         udp_socket.send_to(asio::buffer(batch.data() + before, batch.size() - before), udp_target,

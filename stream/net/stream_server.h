@@ -20,9 +20,12 @@ struct ServerOptions {
   bool tcp = true;            // listen for TCP clients
   std::string udp_host;       // non-empty: also send every frame as a datagram here
   std::uint16_t udp_port = 0;
-  WireFormat format = WireFormat::Text;  // Text, BinaryCurrent or BinaryOld
-  bool reference = false;                // prepend 6 zero reference values (180 -> 186, 354 -> 360)
-  double rate_hz = 0.0;                  // 0: the clip's rate (1 / frame_time, 60 if unknown)
+  // Text, BinaryCurrent or BinaryOld. Text sends a clip's motion text (Clip::motion_text,
+  // a file's tokens as written) when it has one and no before_encode is set; otherwise the
+  // floats, shortest round-trip. Binary sends the floats.
+  WireFormat format = WireFormat::Text;
+  bool reference = false;        // prepend 6 zero reference values (180 -> 186, 354 -> 360)
+  double rate_hz = 0.0;          // 0: the clip's rate (1 / frame_time, 60 if unknown)
   bool unpaced = false;          // as fast as the clients take it (back-pressure), for tests
   bool loop = false;             // loop the clip (frames continue counting)
   std::uint64_t frames = 0;      // stop after this many frames per avatar (0: clip length, or
