@@ -174,17 +174,17 @@ TEST_CASE("mocap-stream-sim serves a generated take's own tokens: file -> wire -
   const fs::path dir = mocap::test::output_dir() / "net" / "file-tokens";
   fs::create_directories(dir);
   // As generated: shortest floats; CRLF (neuron-180), tabs (neuron-360).
-  for (const char* name : {"neuron-354", "neuron-180", "neuron-360"}) {
+  for (const std::string name : {"neuron-354", "neuron-180", "neuron-360"}) {
     CAPTURE(name);
     check_file_to_take(mocap::test::generated_take(name).path, name);
   }
   // Axis Neuron's six decimals, which shortest floats would lose ("-20" for "-20.000000").
-  for (const char* name : {"neuron-354", "studio-186"}) {
+  for (const std::string name : {"neuron-354", "studio-186"}) {
     CAPTURE(name);
-    const fs::path file = dir / (std::string(name) + "-6-decimals.bvh");
+    const fs::path file = dir / (name + "-6-decimals.bvh");
     std::ofstream(file, std::ios::binary)
         << six_decimals(read_text(mocap::test::generated_take(name).path));
-    check_file_to_take(file, std::string(name) + "-6-decimals");
+    check_file_to_take(file, name + "-6-decimals");
   }
 }
 
