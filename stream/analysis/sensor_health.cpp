@@ -27,6 +27,7 @@ SensorHealth::SensorHealth(const StreamLayout& layout, const SensorHealthOptions
     std::size_t k = 0;
     while (k < joint.channels.size() && !is_rotation(joint.channels[k])) ++k;
     rotation_value_[b] = joint.first_value + k;  // the three rotation channels follow
+    for (std::size_t i = 0; i < 3; ++i) rotation_channels_[b][i] = joint.channels[k + i];
     const NeuronBone& bone = neuron_bones()[b];
     if (has_sensor(bone)) {
       char text[8];
@@ -124,16 +125,15 @@ void SensorHealth::judge(double now) {
 
 bool SensorHealth::feed(std::span<const float> values, double now) {
   if (values.size() != layout_.value_count() || !std::isfinite(now)) return false;
-  Axis axes[3];
-  axes_of(layout_.order, axes);
   if (have_previous_ && now < previous_time_) {
     reset();  // the clock went backward: start over rather than misjudge
   }
   bool judge_jumps = false;
   const double dt = frame_interval(now, judge_jumps);
   for (std::size_t b = 0; b < kNeuronBoneCount; ++b) {
-    const float* a = values.data() + rotation_value_[b];
-    track(bones_[b], a, compose_euler<glm::quat>(axes, a), now, dt, judge_jumps);
+    const float* angles = values.data() + rotation_value_[b];
+    track(bones_[b], angles, compose_rotation_channels<glm::quat>(rotation_channels_[b], angles),
+          now, dt, judge_jumps);
   }
   judge(now);
   have_previous_ = true;
