@@ -54,6 +54,9 @@ namespace mocap::app {
   FIELD(overwrite, bool, false, "--overwrite", "", "", "--record may replace existing files")  \
   FIELD(takes_dir, std::string, "~/mocap-takes", "--takes-dir", "takes_dir", "nonempty",      \
         "window: folder of new takes, each named take-DATE_TIME.bvh")                       \
+  FIELD(assumed_rate, double, 60.0, "--assumed-rate", "assumed_rate", "range:1..1000",          \
+        "recording: the rate (Hz) written into a take whose stream's rate cannot be measured "  \
+        "(every frame in one burst; the summary says so)")                                     \
   FIELD(udp_from, std::string, "", "--udp-from", "", "",                                       \
         "--udp: accept datagrams only from HOST (an IP address)")                               \
   FIELD(duration, double, 0.0, "--duration", "", "nodefault",                                  \

@@ -190,6 +190,7 @@ int run_headless_record(const ViewerOptions& o) {
   RecordRequest request;
   request.path = o.record;
   request.overwrite = o.overwrite;
+  request.fallback_frame_time = 1.0 / o.assumed_rate;
   request.order = o.view.order;
   request.variant = o.view.variant;
   if (!o.file.empty()) {  // a loaded header: the layout of a generic stream

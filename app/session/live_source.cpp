@@ -153,6 +153,7 @@ LiveSource::LiveSource(const LiveOptions& options)
     : config_(options.config),
       takes_dir_(options.takes_dir),
       overwrite_(options.overwrite),
+      assumed_rate_hz_(options.assumed_rate_hz),
       live_scene_(options.health) {
   if (options.demo_avatars > 0) {
     demo_ = start_demo_server(options.demo_avatars);
@@ -194,6 +195,7 @@ void LiveSource::handle(const viewer::UiRequests& req, const viewer::ViewerSetti
     RecordRequest r;
     r.path = req.record_path;
     r.overwrite = overwrite_;
+    r.fallback_frame_time = 1.0 / assumed_rate_hz_;
     std::error_code ec;
     if (r.path.empty()) {  // no name given: a new one, never an existing take's
       if (!takes_dir_.empty()) std::filesystem::create_directories(takes_dir_, ec);

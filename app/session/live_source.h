@@ -79,6 +79,7 @@ struct LiveOptions {
   // this folder (created on the first take). Empty: the current folder.
   std::filesystem::path takes_dir;
   bool overwrite = false;  // --overwrite: a named take may replace an existing file
+  double assumed_rate_hz = 60.0;  // written into a take whose rate cannot be measured
 };
 
 class LiveSource {
@@ -131,6 +132,7 @@ class LiveSource {
   ClientConfig config_;  // what connect() uses; the panel edits it
   std::filesystem::path takes_dir_;
   bool overwrite_ = false;
+  double assumed_rate_hz_ = 60.0;
   LiveScene live_scene_;
   AvatarRates rates_;
   bool drives_scene_ = false;

@@ -61,6 +61,7 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, bool restor
   options.config.udp_from = o.udp_from;
   options.takes_dir = expand_home(o.takes_dir);
   options.overwrite = o.overwrite;
+  options.assumed_rate_hz = o.assumed_rate;
   options.health.freeze_seconds = o.health_frozen_s;
   options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
   try {

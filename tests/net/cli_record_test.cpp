@@ -15,6 +15,7 @@
 #include <string>
 
 #include "child_process.h"
+#include "net_test_support.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/bvh/bvh_writer.h"
 #include "stream/net/stream_server.h"
@@ -210,4 +211,37 @@ TEST_CASE("mocap-viewer --record onto a FIFO with --overwrite: refused in one li
   CHECK(out == "mocap-viewer: recorder: cannot record to " + fifo.string() +
                    ": it is a FIFO, not a regular file\n");
 #endif
+}
+
+TEST_CASE("mocap-viewer --headless --record: a stream that came in one write says its rate was not measured") {
+  if (!have_programs()) return;
+  const fs::path dir = mocap::test::output_dir() / "net";
+  fs::create_directories(dir);
+  const fs::path out_path = dir / "cli_one_write.bvh";
+  fs::remove(out_path);
+  const Clip clip = make_synthetic_clip(180, 200, 1.0 / 120.0);
+  std::vector<std::uint8_t> all;
+  for (std::size_t i = 0; i < clip.frame_count; ++i) {
+    const std::vector<std::uint8_t> one = mocap::test::encoded(clip.frame(i), WireFormat::Text);
+    all.insert(all.end(), one.begin(), one.end());
+  }
+  // 200 frames in one write, then the connection stays open until the recorder is done.
+  mocap::test::RawServer server([&](asio::ip::tcp::socket& s, int) {
+    mocap::test::write_bytes(s, all);
+    asio::error_code ec;
+    char byte;
+    s.read_some(asio::buffer(&byte, 1), ec);  // returns when the viewer closes its side
+  });
+  int code = -1;
+  const std::string out = mocap::test::run_command(
+      program("mocap-viewer") + " --connect 127.0.0.1:" + std::to_string(server.port()) +
+          " --headless --duration 2 --assumed-rate 100 --record " + out_path.string(),
+      code);
+  CAPTURE(out);
+  CHECK(code == exit_code("done"));
+  CHECK(out.find("recorded 200 frames") != std::string::npos);
+  CHECK(out.find("rate not measured: written as 100 Hz") != std::string::npos);
+  const Clip back = read_bvh_file(out_path);
+  CHECK(back.frame_count == 200);
+  CHECK(back.frame_time == doctest::Approx(0.01).epsilon(1e-6));
 }
