@@ -8,11 +8,12 @@
 #              the sender emulator's server, the triple buffer and the take recorder
 #   analysis/  what the viewer derives from a stream: sensor health, trails, angle history
 #   platform/  the one system layer: file reads, take files, the process's UTF-8
-#              arguments, the Ctrl+C flag of long commands (file_io.cpp once; system_posix.cpp or system_win32.cpp beneath)
+#              arguments, the Ctrl+C flag of long commands, child processes (file_io.cpp
+#              once; system_posix.cpp or system_win32.cpp, child_posix.cpp or child_win32.cpp beneath)
 if(WIN32)
-  set(MOCAP_PLATFORM_SOURCES platform/system_win32.cpp)
+  set(MOCAP_PLATFORM_SOURCES platform/system_win32.cpp platform/child_win32.cpp)
 else()
-  set(MOCAP_PLATFORM_SOURCES platform/system_posix.cpp)
+  set(MOCAP_PLATFORM_SOURCES platform/system_posix.cpp platform/child_posix.cpp)
 endif()
 add_library(mocap_platform STATIC platform/file_io.cpp platform/interrupt.cpp ${MOCAP_PLATFORM_SOURCES})
 target_include_directories(mocap_platform PUBLIC ${PROJECT_SOURCE_DIR})

@@ -70,15 +70,18 @@ std::filesystem::path config_dir() {
 std::filesystem::path expand_home(const std::string& path) {
   if (path.empty() || path[0] != '~' || (path.size() > 1 && path[1] != '/' && path[1] != '\\'))
     return platform::utf8_path(path);
-  const char* home = std::getenv("HOME");
-#ifdef _WIN32
-  if (!home || home[0] == '\0') home = std::getenv("USERPROFILE");
-#endif
-  if (!home || home[0] == '\0') return platform::utf8_path(path);
-  // The environment is in the system's narrow encoding; the rest is UTF-8 (the command
-  // line and settings.ini).
-  if (path.size() <= 2) return std::filesystem::path(home);  // "~" or "~/"
-  return std::filesystem::path(home) / platform::utf8_path(path.substr(2));
+  const std::filesystem::path home = platform::user_home();
+  if (home.empty()) return platform::utf8_path(path);
+  if (path.size() <= 2) return home;  // "~" or "~/"
+  return home / platform::utf8_path(path.substr(2));
+}
+
+std::filesystem::path takes_folder(const std::string& takes_dir) {
+  if (takes_dir == app::ViewerOptions{}.takes_dir) {  // the default: beside the user's files
+    const std::filesystem::path documents = platform::user_documents();
+    if (!documents.empty()) return documents / "mocap-takes";
+  }
+  return expand_home(takes_dir);
 }
 
 SettingsLoad load_settings(const std::filesystem::path& path, app::ViewerOptions& options) {

@@ -26,6 +26,9 @@ inline std::filesystem::path imgui_ini_path() {
 // `path` with a leading "~" (alone or before a '/') replaced by the home folder ($HOME, or
 // %USERPROFILE% on Windows); unchanged when there is none or no home is known.
 std::filesystem::path expand_home(const std::string& path);
+// The takes folder a --takes-dir value names: the default is mocap-takes in the user's
+// Documents on Windows (~/mocap-takes elsewhere); any other value through expand_home.
+std::filesystem::path takes_folder(const std::string& takes_dir);
 
 struct SettingsLoad {
   std::vector<std::string> warnings;  // "settings.ini:3: unknown key 'foo'", ...

@@ -1,19 +1,8 @@
 // The window's export child (see window_export.h): its command line, the process, its pipe.
 #include "app/export/window_export.h"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <string_view>
-
-#ifndef _WIN32
-#include <fcntl.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-extern char** environ;
-#endif
 
 namespace mocap::app {
 
@@ -64,80 +53,25 @@ std::vector<std::string> export_arguments(const ViewerOptions& base,
   return args;
 }
 
-#ifdef _WIN32
-std::string own_program_path() {
-  return {};
-}
-WindowExport::~WindowExport() = default;
-bool WindowExport::start(const std::string&, const std::vector<std::string>&, const std::string&,
-                         viewer::ExportView& job) {
-  job.error = "exporting from the window is not available in this build";
-  ++job.error_serial;
-  return false;
-}
-void WindowExport::poll(viewer::ExportView&, std::string&) {}
-void WindowExport::cancel() {}
-void WindowExport::read_output(viewer::ExportView&) {}
-void WindowExport::finish(int, viewer::ExportView&, std::string&) {}
-#else
-
-std::string own_program_path() {
-  char buffer[4096];
-  const ssize_t n = readlink("/proc/self/exe", buffer, sizeof buffer - 1);
-  return n > 0 ? std::string(buffer, static_cast<std::size_t>(n)) : std::string("mocap-viewer");
-}
-
-WindowExport::~WindowExport() {
-  if (pid_ > 0) {
-    kill(pid_, SIGINT);
-    int status = 0;
-    waitpid(pid_, &status, 0);
-  }
-  if (fd_ >= 0) close(fd_);
-}
+WindowExport::~WindowExport() = default;  // the child is interrupted and waited for
 
 bool WindowExport::start(const std::string& program, const std::vector<std::string>& args,
                          const std::string& output, viewer::ExportView& job) {
   const int serial = job.error_serial;
   job = viewer::ExportView{};
   job.error_serial = serial;
-  auto fail = [&](const std::string& why) {
-    job.error = "cannot export " + output + ": " + why;
+  if (child_.running()) {
+    job.error = "cannot export " + output + ": an export is already running";
     ++job.error_serial;
     return false;
-  };
-  if (pid_ > 0) return fail("an export is already running");
-  int pipe_fd[2];
-  if (pipe(pipe_fd) != 0) return fail(std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fd[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, pipe_fd[1], STDERR_FILENO);
-  posix_spawn_file_actions_addclose(&actions, pipe_fd[0]);
-  posix_spawn_file_actions_addclose(&actions, pipe_fd[1]);
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(program.c_str()));
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  // A progress line every 1 % (not every tenth, as a log gets): the bar in the window moves.
-  std::vector<std::string> env_text;
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "MOCAP_PROGRESS_STEPS=", 21) != 0) env_text.emplace_back(*e);
-  env_text.emplace_back("MOCAP_PROGRESS_STEPS=100");
-  std::vector<char*> envp;
-  for (std::string& e : env_text) envp.push_back(e.data());
-  envp.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  close(pipe_fd[1]);
-  if (rc != 0) {
-    close(pipe_fd[0]);
-    return fail(program + ": " + std::strerror(rc));
   }
-  pid_ = pid;
-  fd_ = pipe_fd[0];
-  fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) | O_NONBLOCK);
+  // A progress line every 1 % (not every tenth, as a log gets): the bar in the window moves.
+  std::string error;
+  if (!child_.start(program, args, "MOCAP_PROGRESS_STEPS=100", error)) {
+    job.error = "cannot export " + output + ": " + error;
+    ++job.error_serial;
+    return false;
+  }
   cancelled_ = false;
   pending_.clear();
   last_error_.clear();
@@ -151,12 +85,7 @@ bool WindowExport::start(const std::string& program, const std::vector<std::stri
 // Lines: the progress bar's "OUT [###  ] 12/500 frames  30.1 frames/s  16.2 s left", the
 // export's "mocap-viewer: ..." (a warning or the error) and its "wrote ..." at the end.
 void WindowExport::read_output(viewer::ExportView& job) {
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = read(fd_, buffer, sizeof buffer);
-    if (n <= 0) break;
-    pending_.append(buffer, static_cast<std::size_t>(n));
-  }
+  child_.read_available(pending_);
   for (std::size_t eol; (eol = pending_.find_first_of("\r\n")) != std::string::npos;) {
     const std::string line = pending_.substr(0, eol);
     pending_.erase(0, eol + 1);
@@ -177,20 +106,16 @@ void WindowExport::read_output(viewer::ExportView& job) {
 }
 
 void WindowExport::poll(viewer::ExportView& job, std::string& done_message) {
-  if (pid_ <= 0) return;
+  if (!child_.running()) return;
   read_output(job);
-  int status = 0;
-  if (waitpid(pid_, &status, WNOHANG) != pid_) return;
-  pid_ = -1;
+  int code = 0;
+  if (!child_.ended(code)) return;
   read_output(job);  // what it printed last
-  close(fd_);
-  fd_ = -1;
-  finish(status, job, done_message);
+  finish(code, job, done_message);
 }
 
-void WindowExport::finish(int status, viewer::ExportView& job, std::string& done_message) {
+void WindowExport::finish(int code, viewer::ExportView& job, std::string& done_message) {
   job.running = false;
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (code == 0) {
     job.progress = 1.0f;
     done_message = wrote_.empty() ? "wrote " + job.output : wrote_;
@@ -205,11 +130,9 @@ void WindowExport::finish(int status, viewer::ExportView& job, std::string& done
 }
 
 void WindowExport::cancel() {
-  if (pid_ <= 0) return;
+  if (!child_.running()) return;
   cancelled_ = true;
-  kill(pid_, SIGINT);
+  child_.interrupt();
 }
-
-#endif
 
 }  // namespace mocap::app

@@ -3,15 +3,16 @@
 // code path), run as a child process with the window's view on its command line: the
 // window keeps drawing while it renders and encodes (the GL loader is one per process, so
 // an OSMesa context cannot render beside the window's in this one). Its progress lines are
-// read from a pipe every frame without blocking; Cancel sends SIGINT (the export removes its
-// part file and exits 130); it writes OUT.part and renames it at the end; a failure is its
-// last line, shown in the window.
+// read from a pipe every frame without blocking; Cancel sends SIGINT, CTRL_BREAK on Windows (the
+// export removes its part file and exits 130); it writes OUT.part and renames it at the end; a
+// failure is its last line, shown in the window.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "app/session/playback_source.h"
 #include "app/cli/viewer_options.h"
+#include "app/session/playback_source.h"
+#include "stream/platform/child_process.h"
 #include "viewer/scene.h"
 #include "viewer/viewer_types.h"
 
@@ -40,20 +41,16 @@ class WindowExport {
   // the end: running false, the error or `done_message`).
   void poll(viewer::ExportView& job, std::string& done_message);
   void cancel();
-  bool running() const { return pid_ > 0; }
+  bool running() const { return child_.running(); }
 
  private:
   void read_output(viewer::ExportView& job);
-  void finish(int status, viewer::ExportView& job, std::string& done_message);
+  void finish(int exit_code, viewer::ExportView& job, std::string& done_message);
 
-  int pid_ = -1;
-  int fd_ = -1;
+  platform::ChildProcess child_;
   bool cancelled_ = false;
   std::string pending_;  // a line not yet complete
   std::string last_error_, wrote_;
 };
-
-// This program's own path (/proc/self/exe), for starting the export child.
-std::string own_program_path();
 
 }  // namespace mocap::app

@@ -9,11 +9,11 @@
 #include <optional>
 #include <string>
 
-#include "app/session/live_source.h"
-#include "app/session/playback_source.h"
 #include "app/cli/settings.h"
 #include "app/cli/viewer_options.h"
 #include "app/export/window_export.h"
+#include "app/session/live_source.h"
+#include "app/session/playback_source.h"
 #include "viewer/scene.h"
 #include "viewer/viewer_types.h"
 
@@ -51,6 +51,7 @@ class Session {
   viewer::Scene& scene() { return scene_; }
   const viewer::Scene& scene() const { return scene_; }
   viewer::ConnectionView& connection() { return connection_; }
+  const viewer::ConnectionView& connection() const { return connection_; }
   LiveSource* live() { return live_.get(); }
   PlaybackSource& playback() { return playback_; }  // --video, --contact-sheet
   // The program File > Export runs for a clip or a contact sheet: this one (a test names
@@ -83,7 +84,7 @@ class Session {
   std::unique_ptr<LiveSource> live_;
   BackgroundLoad loader_;
   WindowExport export_;  // File > Export of a clip or contact sheet, beside the window
-  std::string export_program_ = own_program_path();
+  std::string export_program_ = platform::own_program_path();
   // A file cut short, read but not installed until the user says so.
   struct PendingFile {
     Clip clip;

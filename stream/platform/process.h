@@ -1,6 +1,6 @@
 // What a program asks of its process, the same on both systems: its arguments in UTF-8,
-// whether an output is a terminal, its id, where settings go, a memory hint. Implemented in
-// system_posix.cpp and system_win32.cpp.
+// whether an output is a terminal, its id, where settings and documents go, a memory hint.
+// Implemented in system_posix.cpp and system_win32.cpp.
 #pragma once
 #include <cstddef>
 #include <cstdio>
@@ -18,6 +18,10 @@ bool is_terminal(std::FILE* stream);
 // Where the user's programs keep their settings: %APPDATA% on Windows; $XDG_CONFIG_HOME (an
 // absolute path), else $HOME/.config elsewhere. Empty when none is set.
 std::filesystem::path user_config_root();
+// The user's home folder ("~"): %USERPROFILE% on Windows, else $HOME. Empty when unknown.
+std::filesystem::path user_home();
+// Where the user's own files go: the Documents folder on Windows, the home folder elsewhere.
+std::filesystem::path user_documents();
 unsigned long process_id();
 // Asks for transparent huge pages on `bytes` of memory not yet touched (madvise on Linux;
 // nothing where there is no such hint, as on Windows).

@@ -112,6 +112,15 @@ std::filesystem::path user_config_root() {
   return {};
 }
 
+std::filesystem::path user_home() {
+  if (const char* home = std::getenv("HOME"); home && home[0] != '\0') return home;
+  return {};
+}
+
+std::filesystem::path user_documents() {
+  return user_home();
+}
+
 bool is_terminal(std::FILE* stream) {
   return ::isatty(::fileno(stream)) != 0;
 }

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <io.h>
 #include <shellapi.h>
+#include <shlobj.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -188,6 +189,20 @@ std::filesystem::path user_config_root() {
   if (const wchar_t* appdata = _wgetenv(L"APPDATA"); appdata && appdata[0] != L'\0')
     return std::filesystem::path(appdata);
   return {};
+}
+
+std::filesystem::path user_home() {
+  for (const wchar_t* name : {L"USERPROFILE", L"HOME"})
+    if (const wchar_t* home = _wgetenv(name); home && home[0] != L'\0')
+      return std::filesystem::path(home);
+  return {};
+}
+
+std::filesystem::path user_documents() {
+  wchar_t path[MAX_PATH];
+  if (::SHGetFolderPathW(nullptr, CSIDL_PERSONAL, nullptr, SHGFP_TYPE_CURRENT, path) == S_OK)
+    return std::filesystem::path(path);
+  return user_home();
 }
 
 bool is_terminal(std::FILE* stream) {
