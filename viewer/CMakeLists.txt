@@ -17,6 +17,12 @@ add_library(mocap_viewer STATIC
   panels/status_line.cpp panels/help_panel.cpp panels/bone_table.cpp
   panels/timeline_panel.cpp panels/curves_panel.cpp
   dialogs/file_menu.cpp dialogs/open_dialog.cpp dialogs/export_dialog.cpp)
+# The offscreen context is the system's: OSMesa, or an invisible window where there is none.
+if(WIN32)
+  target_sources(mocap_viewer PRIVATE render/render_backend_hidden.cpp)
+else()
+  target_sources(mocap_viewer PRIVATE render/render_backend_osmesa.cpp)
+endif()
 target_include_directories(mocap_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mocap_viewer PUBLIC mocap_model mocap_analysis mocap_imgui mocap_glad glfw
-                                   PkgConfig::OSMESA mocap_shaders PRIVATE mocap_warnings)
+                                   mocap_offscreen_gl mocap_stb mocap_shaders PRIVATE mocap_warnings)

@@ -139,6 +139,8 @@ struct Scene {
   PlaybackView playback;
   FileView file;
   ExportView export_job;
+  // False in a build without a video encoder: File > Export offers no clips there.
+  bool can_export_clips = true;
   // The clip behind avatar 0 during file playback (the curves panel plots the selected
   // bone over it); null when live or without a file.
   const Clip* clip = nullptr;

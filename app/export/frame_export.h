@@ -1,7 +1,7 @@
 // The headless outputs that render many frames, beside --screenshot: --video of a file's
 // frames (app/export/frame_export_file.cpp), --video of the live stream for --duration S
-// (app/export/frame_export_live.cpp) and --contact-sheet. run_viewer builds the view and the scene
-// as for a screenshot and hands them over here.
+// (app/export/frame_export_live.cpp) and --contact-sheet (app/export/frame_export_sheet.cpp).
+// run_viewer builds the view and the scene as for a screenshot and hands them over here.
 #pragma once
 #include <string>
 #include <vector>
@@ -36,6 +36,12 @@ void apply_frame_export_defaults(ViewerOptions& o);
 // Runs the export; returns the exit code (0, 1 on a failure, 2 on bad options, 130 when
 // interrupted: then no output file is left).
 int run_frame_export(const ViewerOptions& o, FrameExportSession session);
+
+// Whether this build encodes clips (--video): false without FFmpeg, where a contact sheet
+// and a screenshot are the frame exports there are.
+bool clips_available();
+// Places the clock at `position` frames (exact frames by number) and shows it.
+void show_position(FrameExportSession& s, double position, bool prime_trail);
 
 // The pieces, one file each.
 int export_file_video(const ViewerOptions& o, FrameExportSession& s);

@@ -1,17 +1,15 @@
-// --video and --contact-sheet of a file: the playback clock is placed at each output frame
-// (the take's own frames, or --fps N resampled through the playback interpolation, at
-// --speed), the view renders it offscreen and the pixels go to the encoder thread or into
-// the sheet. Every view option of a screenshot applies, so a clip is one command line.
+// --video of a file: the playback clock is placed at each output frame (the take's own
+// frames, or --fps N resampled through the playback interpolation, at --speed), the view
+// renders it offscreen and the pixels go to the encoder thread. Every view option of a
+// screenshot applies, so a clip is one command line.
 #include <cmath>
 #include <cstdio>
 
-#include "app/export/contact_sheet.h"
 #include "app/export/frame_export.h"
-#include "stream/platform/interrupt.h"
-#include "app/session/live_source.h"
-#include "app/session/playback_source.h"
 #include "app/export/progress_bar.h"
 #include "app/export/video_encode_thread.h"
+#include "app/session/playback_source.h"
+#include "stream/platform/interrupt.h"
 #include "viewer/viewer.h"
 
 extern "C" {
@@ -21,21 +19,6 @@ extern "C" {
 namespace mocap::app {
 namespace {
 
-// Places the clock at `position` frames (exact frames by number, so frame k is the file's
-// frame k) and shows it: avatar 0, the timeline, the curves' and trail's samples.
-void show_position(FrameExportSession& s, double position, bool prime_trail) {
-  PlaybackClock& clock = s.playback.clock();
-  const double nearest = std::round(position);
-  if (std::abs(position - nearest) < 1e-6)
-    clock.seek_frame(static_cast<std::size_t>(nearest));
-  else
-    clock.seek_time(position * clock.frame_time());
-  s.playback.update_avatar(s.scene.avatars[0]);
-  s.playback.describe(s.scene);
-  if (prime_trail && s.scene.trail.joint >= 0) s.playback.prime_trail(s.scene);
-  s.scene.record_live_samples(clock.time());
-}
-
 FrameRate rate_of(double fps) {
   const AVRational q = av_d2q(fps, 1001);
   return {q.num, q.den};
@@ -43,25 +26,8 @@ FrameRate rate_of(double fps) {
 
 }  // namespace
 
-void apply_frame_export_defaults(ViewerOptions& o) {
-  if (!o.contact_sheet.empty() && !o.was_given("size")) {
-    o.width = 320;
-    o.height = 180;
-  }
-}
-
-int run_frame_export(const ViewerOptions& o, FrameExportSession session) {
-  if (!o.video.empty() && !o.contact_sheet.empty()) {
-    std::fprintf(stderr, "mocap-viewer: --video and --contact-sheet are two runs\n");
-    return 2;
-  }
-  if (!o.video.empty() && session.live) return export_live_video(o, session);
-  if (!session.playback.has_clip()) {
-    std::fprintf(stderr, "mocap-viewer: %s needs a FILE.bvh (or --connect/--demo for --video)\n",
-                 o.video.empty() ? "--contact-sheet" : "--video");
-    return 2;
-  }
-  return o.video.empty() ? export_contact_sheet(o, session) : export_file_video(o, session);
+bool clips_available() {
+  return true;
 }
 
 int export_file_video(const ViewerOptions& o, FrameExportSession& s) {
@@ -116,40 +82,6 @@ int export_file_video(const ViewerOptions& o, FrameExportSession& s) {
   std::printf("wrote %s (%s, %dx%d, %lld frames at %.3f frames/s, frames %zu..%zu)\n",
               o.video.c_str(), to_string(*video_format_for(o.video)), settings.width,
               settings.height, frames, settings.rate.value(), clock.in_frame(), clock.out_frame());
-  return 0;
-}
-
-int export_contact_sheet(const ViewerOptions& o, FrameExportSession& s) {
-  PlaybackClock& clock = s.playback.clock();
-  clock.pause();
-  const std::vector<std::size_t> frames = contact_sheet_frames(
-      clock.in_frame(), clock.out_frame(), o.every, o.every > 0 ? 0 : (o.count > 0 ? o.count : 12));
-  ContactSheet sheet(static_cast<int>(frames.size()), o.width, o.height);
-  std::vector<unsigned char> rgba;
-  glm::ivec2 size;
-  platform::catch_interrupts();
-  ProgressBar progress(o.contact_sheet, static_cast<long long>(frames.size()));
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    if (platform::interrupted()) {
-      progress.finish();
-      std::fprintf(stderr, "mocap-viewer: interrupted; %s not written\n", o.contact_sheet.c_str());
-      return 130;
-    }
-    show_position(s, static_cast<double>(frames[k]), true);
-    // As a screenshot: three frames, the third read (ImGui settles on the second).
-    for (int i = 0; i < 3; ++i) s.view.frame(s.scene, s.connection, 1.0f / 60.0f);
-    s.view.read_pixels(rgba, size);
-    sheet.place(static_cast<int>(k), rgba.data(), contact_sheet_caption(frames[k], clock.time()));
-    progress.update(static_cast<long long>(k + 1));
-  }
-  progress.finish();
-  std::string error;
-  if (!viewer::write_png(o.contact_sheet, sheet.rgba(), {sheet.width(), sheet.height()}, error)) {
-    std::fprintf(stderr, "mocap-viewer: %s\n", error.c_str());
-    return 1;
-  }
-  std::printf("wrote %s (%dx%d, %zu frames in %d columns)\n", o.contact_sheet.c_str(),
-              sheet.width(), sheet.height(), frames.size(), sheet.columns());
   return 0;
 }
 

@@ -28,9 +28,9 @@ int run_viewer(const ViewerOptions&) {
 #include <string>
 #include <thread>
 
+#include "app/cli/settings.h"
 #include "app/export/frame_export.h"
 #include "app/session/session.h"
-#include "app/cli/settings.h"
 #include "viewer/render/render_backend.h"
 #include "viewer/viewer.h"
 
@@ -99,7 +99,8 @@ int write_screenshot(Session& session, viewer::Viewer& view, const ViewerOptions
 }
 
 // MOCAP_TEST_STATE=FILE: after every frame whose state changed, FILE holds one line of what
-// an operator would see (Viewer::ui_state, the file loading, the source), replaced whole
+// an operator would see (Viewer::ui_state, the file loading, the frames received and
+// recorded, the source), replaced whole
 // (written aside, renamed), so a script driving the window waits for a state instead of
 // sleeping a guessed time (tests/golden/open_dialog_keys_test.sh).
 class TestStateFile {
@@ -110,15 +111,18 @@ class TestStateFile {
   void write(const Session& session, const viewer::Viewer& view) {
     if (path_.empty()) return;
     const viewer::Scene& scene = session.scene();
+    const viewer::ConnectionView& c = session.connection();
     std::string line = view.ui_state() + " loading=" + (scene.file.loading ? "1" : "0") +
-                       " source=" + scene.source;
+                       " received=" + std::to_string(c.frames_total) +
+                       " recorded=" + std::to_string(c.record_frames) + " source=" + scene.source;
     if (line == last_) return;
     last_ = line;
     const std::string aside = path_ + ".part";
     if (std::FILE* f = std::fopen(aside.c_str(), "w")) {
       std::fprintf(f, "%s\n", line.c_str());
       std::fclose(f);
-      std::rename(aside.c_str(), path_.c_str());
+      std::error_code ec;  // std::rename does not replace a file on Windows; this does
+      std::filesystem::rename(aside, path_, ec);
     }
   }
 

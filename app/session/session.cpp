@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "app/export/frame_export.h"
 #include "stream/bvh/bvh_reader.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/platform/file_io.h"
@@ -59,7 +60,7 @@ std::unique_ptr<LiveSource> make_live_source(const ViewerOptions& o, bool restor
   options.connect_on_start = o.demo || !o.connect.empty() || restore;
   options.demo_avatars = o.demo ? o.demo_avatars : 0;
   options.config.udp_from = o.udp_from;
-  options.takes_dir = expand_home(o.takes_dir);
+  options.takes_dir = takes_folder(o.takes_dir);
   options.overwrite = o.overwrite;
   options.health.freeze_seconds = o.health_frozen_s;
   options.health.jump_deg_per_second = static_cast<float>(o.health_jump_dps);
@@ -82,6 +83,7 @@ void show_tpose(viewer::Scene& scene, const viewer::ViewerSettings& s) {
 Session::Session(std::optional<std::filesystem::path> settings_path, ViewerOptions options)
     : settings_path_(std::move(settings_path)), options_(std::move(options)) {
   scene_.avatars.emplace_back();
+  scene_.can_export_clips = clips_available();
   std::error_code ec;
   had_settings_file_ = settings_path_ && std::filesystem::exists(*settings_path_, ec);
 }
@@ -330,7 +332,7 @@ void Session::apply(const viewer::UiRequests& req, viewer::ViewerSettings& setti
   if (req.takes_dir) {  // kept as typed (saved so), used with ~ expanded
     options_.takes_dir = *req.takes_dir;
     connection_.takes_dir = *req.takes_dir;
-    if (live_) live_->set_takes_dir(expand_home(*req.takes_dir));
+    if (live_) live_->set_takes_dir(takes_folder(*req.takes_dir));
   }
   if (req.host) connection_.host = *req.host;
   if (req.port) connection_.port = *req.port;

@@ -29,17 +29,7 @@ void ExportDialog::draw(PanelContext& ctx) {
   if (ImGui::BeginPopupModal(
           "Export", nullptr,
           ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
-    ImGui::RadioButton("screenshot (PNG)", &kind_, kScreenshot);
-    ImGui::SameLine();
-    ImGui::RadioButton("table (CSV)", &kind_, kCsv);
-    if (scene.clip) {
-      ImGui::SameLine();
-      ImGui::RadioButton("clip", &kind_, kClip);
-      ImGui::SameLine();
-      ImGui::RadioButton("contact sheet", &kind_, kSheet);
-    } else if (kind_ >= kClip) {
-      kind_ = kScreenshot;
-    }
+    draw_kind_choice(scene);
     const float field = std::min(420.0f, display.x - 160.0f);
     if (kind_ == kScreenshot) {
       ImGui::SetNextItemWidth(field);
@@ -91,6 +81,27 @@ void ExportDialog::draw(PanelContext& ctx) {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
+}
+
+// What to export: a clip and a contact sheet only with a file open, a clip only in a build
+// with a video encoder.
+void ExportDialog::draw_kind_choice(const Scene& scene) {
+  ImGui::RadioButton("screenshot (PNG)", &kind_, kScreenshot);
+  ImGui::SameLine();
+  ImGui::RadioButton("table (CSV)", &kind_, kCsv);
+  if (!scene.clip) {
+    if (kind_ >= kClip) kind_ = kScreenshot;
+    return;
+  }
+  if (scene.can_export_clips) {
+    ImGui::SameLine();
+    ImGui::RadioButton("clip", &kind_, kClip);
+  } else if (kind_ == kClip) {
+    kind_ = kSheet;
+  }
+  ImGui::SameLine();
+  ImGui::RadioButton("contact sheet", &kind_, kSheet);
+  if (!scene.can_export_clips) ImGui::TextDisabled("(no clips: this build has no video encoder)");
 }
 
 // A clip or a contact sheet: the path (its extension picks the format), size, rate or tiles.

@@ -12,6 +12,7 @@ class ExportDialog {
   void draw(PanelContext& ctx);
 
  private:
+  void draw_kind_choice(const Scene& scene);
   void draw_clip_options(PanelContext& ctx);
   bool requested_ = false;
   int kind_ = kScreenshot;

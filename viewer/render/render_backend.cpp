@@ -1,23 +1,16 @@
-// The two RenderBackends: OSMesa (offscreen, --headless) and GLFW (window).
-#include "viewer/render/render_backend.h"
-
+// The window RenderBackend (GLFW), the same on every system; the offscreen one is the
+// system's (offscreen_backend.h).
 #include "viewer/input/input_queue.h"
+#include "viewer/render/offscreen_backend.h"
 
-// glad must come before any other GL header (osmesa.h pulls in GL/gl.h).
-#include <glad/gl.h>
 // clang-format off
-#include <GL/osmesa.h>
 #include <GLFW/glfw3.h>
 // clang-format on
-#include <imgui.h>
 #include <imgui_impl_glfw.h>
 
-#include <cfloat>
-#include <cstdlib>
 #include <vector>
 
 namespace mocap::viewer {
-namespace {
 
 std::string gl_description(const char* kind) {
   const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
@@ -26,46 +19,7 @@ std::string gl_description(const char* kind) {
          (renderer ? renderer : "?");
 }
 
-class OffscreenBackend final : public RenderBackend {
- public:
-  OffscreenBackend(OSMesaContext context, int width, int height)
-      : context_(context),
-        width_(width),
-        height_(height),
-        pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {}
-  ~OffscreenBackend() override { OSMesaDestroyContext(context_); }
-
-  bool make_current() {
-    return OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_) != 0;
-  }
-  glm::ivec2 framebuffer_size() const override { return {width_, height_}; }
-  glm::ivec2 display_size() const override { return {width_, height_}; }
-  void imgui_init() override {
-    ImGuiIO& io = ImGui::GetIO();
-    io.BackendPlatformName = "mocap_offscreen";
-    io.IniFilename = nullptr;  // nothing from a previous run may change a screenshot
-  }
-  void imgui_new_frame(float delta_seconds) override {
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(static_cast<float>(width_), static_cast<float>(height_));
-    io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-    io.DeltaTime = delta_seconds > 0.0f ? delta_seconds : 1.0f / 60.0f;
-    io.MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
-  }
-  void imgui_shutdown() override {}
-  void poll_events() override {}
-  bool should_close() const override { return close_; }
-  void request_close() override { close_ = true; }
-  void present() override { glFinish(); }
-  bool interactive() const override { return false; }
-  std::string description() const override { return gl_description("OSMesa"); }
-
- private:
-  OSMesaContext context_;
-  int width_, height_;
-  std::vector<unsigned char> pixels_;  // OSMesa's colour buffer; we read through glReadPixels
-  bool close_ = false;
-};
+namespace {
 
 class WindowBackend;
 WindowBackend* g_window_backend = nullptr;  // GLFW's drop callback has no context pointer we own
@@ -142,45 +96,9 @@ class WindowBackend final : public RenderBackend {
 
 }  // namespace
 
-std::unique_ptr<RenderBackend> make_offscreen_backend(int width, int height, std::string& error) {
-  const int attribs[] = {OSMESA_FORMAT,
-                         OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,
-                         24,
-                         OSMESA_STENCIL_BITS,
-                         8,
-                         OSMESA_PROFILE,
-                         OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION,
-                         3,
-                         OSMESA_CONTEXT_MINOR_VERSION,
-                         3,
-                         0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!context) {
-    error = "OSMesaCreateContextAttribs failed (no OpenGL 3.3 core profile from OSMesa)";
-    return nullptr;
-  }
-  auto backend = std::make_unique<OffscreenBackend>(context, width, height);
-  if (!backend->make_current()) {
-    error = "OSMesaMakeCurrent failed";
-    return nullptr;
-  }
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(OSMesaGetProcAddress))) {
-    error = "could not load OpenGL functions through OSMesa";
-    return nullptr;
-  }
-  return backend;
-}
-
 std::unique_ptr<RenderBackend> make_window_backend(int width, int height, const char* title,
                                                    std::string& error) {
-  const char* display = std::getenv("DISPLAY");
-  const char* wayland = std::getenv("WAYLAND_DISPLAY");
-  if ((!display || !*display) && (!wayland || !*wayland)) {
-    error = "no display ($DISPLAY is not set)";
-    return nullptr;
-  }
+  if (!window_system_available(error)) return nullptr;
   if (!glfwInit()) {
     error = "glfwInit failed (no usable display)";
     return nullptr;

@@ -1,4 +1,4 @@
-// Where the renderer draws: a GLFW window or an OSMesa offscreen buffer, chosen at run time.
+// Where the renderer draws: a GLFW window or an offscreen context, chosen at run time.
 // Everything above this interface (renderer, ImGui panels, camera) is the same for both.
 #pragma once
 #include <glm/vec2.hpp>
@@ -33,7 +33,8 @@ class RenderBackend {
   }
 };
 
-// OSMesa core-profile 3.3 context rendering into memory; no X server needed.
+// An offscreen 3.3 core context: OSMesa rendering into memory on Linux (no X server needed),
+// an invisible window on Windows (no OSMesa there).
 // Returns nullptr and sets `error` on failure.
 std::unique_ptr<RenderBackend> make_offscreen_backend(int width, int height, std::string& error);
 // A GLFW window with a 3.3 core context. nullptr and `error` when there is no display.
