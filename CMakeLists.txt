@@ -59,7 +59,8 @@ endif()
 
 # cmake --install: the programs, their man pages and bash completions, the desktop entry,
 # icon and .bvh MIME type. cpack -G DEB: a .deb of the same, its Depends worked out by
-# dpkg-shlibdeps from the Debian libraries the programs link.
+# dpkg-shlibdeps from the Debian libraries the programs link. Windows: an NSIS installer and
+# a ZIP (third_party/windows_package.cmake).
 set(CPACK_PACKAGE_NAME mocap-viewer)
 set(CPACK_PACKAGE_VENDOR "mocap-viewer")
 set(CPACK_PACKAGE_CONTACT "mocap-viewer maintainers <mocap-viewer@localhost>")
@@ -69,10 +70,14 @@ set(CPACK_PACKAGE_DESCRIPTION
     "Shows the 59-bone Perception Neuron skeleton live from Axis Neuron / Perception Axis\n\
 (TCP or UDP BVH stream), records it losslessly to .bvh, plays .bvh files, renders\n\
 screenshots, clips (MP4, GIF, WebM) and contact sheets headless.")
-set(CPACK_GENERATOR DEB)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_STRIP_FILES ON)
+if(WIN32)
+  include(third_party/windows_package.cmake)  # cpack -G NSIS, cpack -G ZIP
+else()
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+endif()
 include(CPack)

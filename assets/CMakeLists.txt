@@ -15,7 +15,9 @@ target_include_directories(mocap_assets PUBLIC ${PROJECT_SOURCE_DIR})
 # Desktop integration, installed with the programs: the menu entry (validated by
 # desktop-file-validate in tests), the icon and the shared-MIME type of .bvh files, so a
 # file manager opens takes with mocap-viewer. Debian's triggers refresh both databases.
-install(FILES mocap-viewer.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES mocap-viewer.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES mocap-viewer-bvh.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
-        RENAME mocap-viewer.xml)
+if(NOT WIN32)  # the desktop entry, icon and MIME type; Windows: the installer's registry
+  install(FILES mocap-viewer.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+  install(FILES mocap-viewer.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+  install(FILES mocap-viewer-bvh.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+          RENAME mocap-viewer.xml)
+endif()

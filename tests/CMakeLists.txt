@@ -63,9 +63,20 @@ if(MOCAP_BUILD_TESTS)
     mocap_test_suite(mocap_soak_tests soak soak mocap_assets)
   endif()
   if(MOCAP_BUILD_VIEWER)
+    mocap_test_suite(mocap_viewer_unit_tests viewer unit mocap_viewer)  # viewer/ logic, no GL
+  endif()
+  if(MOCAP_BUILD_VIEWER AND CMAKE_CROSSCOMPILING)
+    # The Windows viewer is tested from Linux by tests/wine/*.sh (the Wine stage): its
+    # golden scenes, a live take with the window open, the installer.
+  elseif(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_thread_tests threads threads mocap_app)
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
-    mocap_test_suite(mocap_viewer_unit_tests viewer unit mocap_viewer)  # viewer/ logic, no GL
+    # The golden rule for the Windows build's images (tests/wine/golden_scenes_test.sh).
+    add_executable(mocap_golden_compare wine/golden_compare.cpp)
+    target_include_directories(mocap_golden_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                            ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+    target_link_libraries(mocap_golden_compare PRIVATE mocap_test_support doctest::doctest
+                                                       mocap_stb mocap_warnings)
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
       target_compile_definitions(mocap_golden_tests PRIVATE MOCAP_VIEWER_EXE="$<TARGET_FILE:mocap-viewer>")
       add_dependencies(mocap_golden_tests mocap-viewer)
