@@ -131,14 +131,19 @@ stage_soak() {
 }
 
 stage_wine() {
-  # Windows: MinGW-w64 and wine64 are installed only for this stage. The Wine prefix is
-  # build/mingw/wineprefix (no display, WINEDEBUG=-all). One wineserver serves the whole
-  # stage (started here, its services on /dev/null: see third_party/wine-run.sh) and is
-  # stopped at the end, checked gone. Every test has CTest's 300 s timeout (the mingw test
-  # preset); every cross-OS program runs under timeout(1).
+  # Windows: MinGW-w64, wine64 and NSIS are installed only for this stage. GLFW and ImGui for
+  # Windows are built from Debian's source packages once per version and toolchain
+  # (/var/cache/mocap-viewer, third_party/build-windows-deps.sh). The Wine prefix is
+  # build/mingw/wineprefix (WINEDEBUG=-all); the installer gets a fresh prefix of its own.
+  # One wineserver serves the stage (started here, its services on /dev/null: see
+  # third_party/wine-run.sh) and is stopped at the end, checked gone. Every test has CTest's
+  # 300 s timeout (the mingw test preset); every script's program runs under timeout(1).
+  local t0 t
+  t0=$(date +%s)
   note "wine: install, build (mingw)"
   third_party/install-deps.sh wine || { record "install wine" 1; return; }
-  if ! build mingw mocap_unit_tests mocap_net_tests mocap-viewer mocap-stream-sim; then
+  if ! build mingw mocap_unit_tests mocap_net_tests mocap_viewer_unit_tests mocap-viewer \
+               mocap-stream-sim; then
     record "build mingw" 1; return
   fi
   local wineserver=/usr/lib/wine/wineserver
@@ -146,18 +151,28 @@ stage_wine() {
   # The prefix is made on first use (wine-run.sh); then a server that stays until -k.
   third_party/wine-run.sh cmd.exe /c exit </dev/null >/dev/null 2>&1
   "$wineserver" -p </dev/null >/dev/null 2>&1
+  t=$(date +%s); echo "wine: build $((t - t0)) s"; t0=$t
   note "wine: ctest (unit, net under wine64)"
   run_ctest mingw -j2
-  note "wine: cross-OS loopback (Windows sender -> Linux recorder, Linux sender -> Windows recorder)"
-  if build release mocap-viewer mocap-stream-sim; then
-    local line
-    while IFS= read -r line; do
-      echo "$line"
-      case $line in
-        PASS\ *) passed=$((passed + 1)) ;;
-        FAIL\ *) failed=$((failed + 1)); failures+=("wine: ${line#FAIL }") ;;
-      esac
-    done < <(tests/wine/cross_os_test.sh build/release build/mingw 2>&1)
+  t=$(date +%s); echo "wine: ctest $((t - t0)) s"; t0=$t
+  # The scripts print PASS/FAIL/SKIP lines; each counts as one test.
+  local script line
+  if build release mocap-viewer mocap-stream-sim mocap_golden_compare; then
+    for script in "cross_os_test.sh build/release build/mingw" \
+                  "golden_scenes_test.sh build/release build/mingw" \
+                  "live_window_test.sh build/release build/mingw" \
+                  "installer_test.sh build/mingw"; do
+      note "wine: tests/wine/$script"
+      while IFS= read -r line; do
+        echo "$line"
+        case $line in
+          PASS\ *) passed=$((passed + 1)) ;;
+          FAIL\ *) failed=$((failed + 1)); failures+=("wine: ${line#FAIL }") ;;
+          SKIP\ *) skipped=$((skipped + 1)); skips+=("wine: ${line#SKIP }") ;;
+        esac
+      done < <(read -r -a words <<<"$script"; "tests/wine/${words[0]}" "${words[@]:1}" 2>&1)
+      t=$(date +%s); echo "wine: ${script%% *} $((t - t0)) s"; t0=$t
+    done
   else record "build release (for the cross-OS tests)" 1; fi
   # A wineserver left running would keep CI waiting: stop it and check that it is gone.
   "$wineserver" -k 2>/dev/null
