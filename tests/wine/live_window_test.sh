@@ -24,7 +24,7 @@ done
 
 display=""
 for n in $(seq 181 220); do [ -e "/tmp/.X$n-lock" ] || { display=:$n; break; }; done
-Xvfb "$display" -screen 0 1280x800x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+Xvfb "$display" -screen 0 1920x1200x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
 xvfb=$!
 sender=""
 cleanup() {
