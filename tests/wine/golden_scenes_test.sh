@@ -30,6 +30,11 @@ xvfb=$!
 trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null' EXIT
 for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
 export MOCAP_WINE_DISPLAY=$display
+# Wine's desktop belongs to its server and takes its size from the first display it met; a
+# server that ran programs without a display (the ctest run) has a 1024x768 one, which clips
+# the windows. So this prefix's server is stopped: the next program starts one on this display.
+WINEPREFIX=${WINEPREFIX:-$mingw/wineprefix} /usr/lib/wine/wineserver -k 2>/dev/null
+WINEPREFIX=${WINEPREFIX:-$mingw/wineprefix} timeout 20 /usr/lib/wine/wineserver -w 2>/dev/null
 
 while IFS='|' read -r name args; do
   case $name in ''|\#*) continue ;; esac

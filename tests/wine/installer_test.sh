@@ -30,7 +30,8 @@ else
 fi
 if file "$installer" | grep -q "PE32+"; then pass "installer: the installer is a 64-bit program (PE32+)"
 else fail "installer: not a 64-bit program: $(file -b "$installer")"; fi
-if unzip -l "$zip" | grep -q "bin/mocap-viewer.exe" && unzip -l "$zip" | grep -q "bin/mocap-stream-sim.exe"; then
+listing=$(unzip -l "$zip" 2>&1)  # whole, not piped into grep -q (pipefail and SIGPIPE)
+if grep -q "bin/mocap-viewer.exe" <<<"$listing" && grep -q "bin/mocap-stream-sim.exe" <<<"$listing"; then
   pass "installer: the ZIP holds bin/mocap-viewer.exe and bin/mocap-stream-sim.exe"
 else fail "installer: the ZIP lacks the programs"; fi
 
