@@ -14,6 +14,7 @@ class ExportDialog {
   void draw(PanelContext& ctx);
 
  private:
+  void draw_kind_choice(const Scene& scene);
   void draw_clip_options(PanelContext& ctx);
   // The default paths: beside the open take, after its name (once per take; edits stay).
   void name_after_take(const std::string& take);
