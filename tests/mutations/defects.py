@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """The deliberate defects of tests/mutations/run-mutations.sh, and their applier.
 
-Each defect is a list of (file, old text, new text) edits; every old text must occur exactly
-once, or the defect "did not apply" (the code moved: update the edit, do not drop it).
-  defects.py list            names and what each breaks
+Each defect is (what it breaks, the test labels that can catch it, a list of (file, old text,
+new text) edits); every old text must occur exactly once, or the defect "did not apply" (the
+code moved: update the edit, do not drop it). The script builds and runs only those labels.
+  defects.py list            name, what it breaks and its labels, tab-separated
   defects.py apply NAME DIR  applies NAME to the source tree DIR
 """
 import pathlib
@@ -12,11 +13,13 @@ import sys
 DEFECTS = {
     "offset-plus-position": (
         "position channels are added to the OFFSET instead of replacing it",
+        "unit golden",
         [("stream/model/pose.cpp",
           "t[static_cast<int>(axis_of(c))] = v;",
           "t[static_cast<int>(axis_of(c))] += v;")]),
     "euler-extrinsic": (
         "rotation channels compose extrinsically (R = Rz*Rx*Ry for YXZ)",
+        "unit golden",
         [("stream/model/euler.h",
           "  glm::mat3 rotation = glm::mat3(1.0f);\n  bool identity = true;\n"
           "  void then(Axis axis, float degrees) {\n"
@@ -26,17 +29,20 @@ DEFECTS = {
           "    rotation = identity ? about(axis, degrees) : about(axis, degrees) * rotation;")]),
     "recorder-drops-a-frame": (
         "the recorder silently drops the 8th frame it is given",
+        "net",
         [("stream/net/recorder.cpp",
           "  if (!writer_->append(take->id, line_)) {\n",
           "  static int seen = 0;\n  if (++seen == 8) return;\n"
           "  if (!writer_->append(take->id, line_)) {\n")]),
     "datacount-off-by-one": (
         "the binary header's DataCount is read one short",
+        "unit net",
         [("stream/net/frame_decoder_binary.cpp",
           "cur.count = read_u16(h + 6);",
           "cur.count = read_u16(h + 6) - 1u;")]),
     "accept-nan": (
         "NaN and Inf values are accepted (text and binary)",
+        "unit",
         [("stream/net/frame_decoder_binary.cpp",
           "exponent_all_ones |= static_cast<std::uint32_t>((bits & 0x7F800000u) == 0x7F800000u);",
           "(void)exponent_all_ones;"),
@@ -45,6 +51,7 @@ DEFECTS = {
           "")]),
     "swap-hands": (
         "the left and right hand bones swap names",
+        "unit golden",
         [("stream/model/neuron_skeleton.cpp",
           '{16, 10, "RightHand", "RH",',
           '{16, 10, "LeftHand", "LH",'),
@@ -53,31 +60,59 @@ DEFECTS = {
           '{39, 14, "RightHand", "RH",')]),
     "sensor-ids-shifted": (
         "every sensor ID is shown one higher",
+        "golden",
         [("viewer/scene.cpp",
           "ji.sensor_id = bones[b].sensor_id;",
           "ji.sensor_id = bones[b].sensor_id ? bones[b].sensor_id + 1 : 0;")]),
     "table-units-wrong": (
         "the bone table's positions are divided by 100 in cm and shown raw in m",
+        "golden",
         [("viewer/panels/bone_table.cpp",
           "shape.position_factor = av.unit_scale / (metres ? 100.0f : 1.0f);",
           "shape.position_factor = av.unit_scale / (metres ? 1.0f : 100.0f);")]),
     "units-m-shown-for-cm": (
         "the bone table shows metres when centimetres are asked (--units m for cm)",
+        "golden",
         [("viewer/panels/bone_table.cpp",
           "const bool metres = settings.units == Units::Metres;",
           "const bool metres = true;")]),
     "finger-2-degrees": (
         "LeftHandIndex2 bends 2 degrees more about Z than its values say",
+        "golden",
         [("stream/model/pose.cpp",
           "  glm::mat4 m(r.rotation);\n",
           '  if (joint.name == "LeftHandIndex2") r.then(Axis::Z, 2.0f);\n'
           "  glm::mat4 m(r.rotation);\n")]),
+    "frame-time-span-miscounted": (
+        "the recorder's frame-time estimate divides each 8-frame span by 9 (Frame Time 11 % short)",
+        "net",
+        [("stream/net/recorder.cpp",
+          "spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan);",
+          "spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan + 1);")]),
+    "take-name-ignores-its-files": (
+        "a new take's name counts as free while its .avatar<k>/.part<n> files exist",
+        "unit threads",
+        [("stream/net/recorder.cpp",
+          "    if (it->path().filename().string().starts_with(prefix)) return true;",
+          "    if (it->path().filename().string() == prefix + \"bvh\") return true;")]),
+    "existing-take-not-refused": (
+        "a record name that exists is not refused up front (no message, only the writer's create fails)",
+        "unit net",
+        [("stream/net/recorder.cpp",
+          "  if (!request.overwrite && fs::exists(fs::symlink_status(path, ec)))",
+          "  if (false && !request.overwrite && fs::exists(fs::symlink_status(path, ec)))")]),
+    "burst-first-frame-only": (
+        "of several frames arriving in one read only the first is decoded, the rest of the read dropped",
+        "unit net",
+        [("stream/net/frame_decoder.cpp",
+          "    if (!whole) return p;  // an unfinished frame begins at p\n  }",
+          "    if (!whole) return p;  // an unfinished frame begins at p\n    return n;\n  }")]),
 }
 
 
 def apply(name, root):
     root = pathlib.Path(root)
-    _, edits = DEFECTS[name]
+    _, _, edits = DEFECTS[name]
     for rel, old, new in edits:
         path = root / rel
         text = path.read_text()
@@ -88,8 +123,8 @@ def apply(name, root):
 
 if __name__ == "__main__":
     if len(sys.argv) == 2 and sys.argv[1] == "list":
-        for k, (what, _) in DEFECTS.items():
-            print(f"{k}\t{what}")
+        for k, (what, suites, _) in DEFECTS.items():
+            print(f"{k}\t{what}\t{suites}")
     elif len(sys.argv) == 4 and sys.argv[1] == "apply":
         apply(sys.argv[2], sys.argv[3])
     else:
