@@ -1,7 +1,7 @@
 # tests/: doctest suites run by CTest, golden images, benchmarks (print figures) and fuzzers.
 #   unit/    stream/ logic, no threads, no GL          -> label unit
 #   net/     real loopback sockets and threads          -> label net (also run under TSan)
-#   threads/ the app's threads (LiveSource, loader, demo sender), no GL -> label threads (TSan)
+#   threads/ the app's threads (LiveSource, loader, demo sender, video encoder), no GL -> label threads (TSan)
 #   golden/  OSMesa screenshots against PNG baselines   -> label golden
 #   viewer/  viewer/ logic without GL (number format)   -> label unit
 #   bench/   one program per benchmark, not timed tests (run by tests/run-benchmarks.sh)
@@ -64,6 +64,10 @@ if(MOCAP_BUILD_TESTS)
   endif()
   if(MOCAP_BUILD_VIEWER)
     mocap_test_suite(mocap_thread_tests threads threads mocap_app)
+    if(TARGET mocap_thread_tests AND MOCAP_BUILD_VIDEO)  # the encoder thread, decoded again
+      target_compile_definitions(mocap_thread_tests PRIVATE MOCAP_HAS_VIDEO=1)
+      target_link_libraries(mocap_thread_tests PRIVATE PkgConfig::FFMPEG)
+    endif()
     mocap_test_suite(mocap_golden_tests golden golden mocap_viewer mocap_app)
     mocap_test_suite(mocap_viewer_unit_tests viewer unit mocap_viewer)  # viewer/ logic, no GL
     if(TARGET mocap_golden_tests)  # the golden tests run the real mocap-viewer binary
