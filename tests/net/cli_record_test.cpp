@@ -59,7 +59,8 @@ TEST_CASE("mocap-stream-sim -> mocap-viewer --headless --record: every frame of 
     int code = -1;
     const std::string out = mocap::test::run_command(
         program("mocap-viewer") + " --headless --connect 127.0.0.1:" + std::to_string(port) +
-            " --record " + out_path.string() + " --duration 1.5 2>&1",
+            " --record " + out_path.string() + " --duration " +
+            (mocap::test::kSanitized ? "6" : "1.5") + " 2>&1",  // a sanitized viewer reads slower
         code);
     CAPTURE(out);
     CHECK(code == 0);

@@ -72,8 +72,9 @@ void check_same(const Outcome& a, const Outcome& b) {
   CHECK(a.clip.frame_time == b.clip.frame_time);
   CHECK(a.clip.warnings == b.clip.warnings);
   REQUIRE(a.clip.values.size() == b.clip.values.size());
-  CHECK(std::memcmp(a.clip.values.data(), b.clip.values.data(),
-                    a.clip.values.size() * sizeof(float)) == 0);
+  // memcmp must not get the null data() of an empty vector.
+  CHECK((a.clip.values.empty() || std::memcmp(a.clip.values.data(), b.clip.values.data(),
+                                              a.clip.values.size() * sizeof(float)) == 0));
   REQUIRE(a.clip.skeleton.joints.size() == b.clip.skeleton.joints.size());
   for (std::size_t j = 0; j < a.clip.skeleton.joints.size(); ++j) {
     CHECK(a.clip.skeleton.joints[j].name == b.clip.skeleton.joints[j].name);

@@ -36,7 +36,8 @@ struct CollectingSink : FrameSink {
              sender_frame_index == o.sender_frame_index && format == o.format &&
              with_displacement == o.with_displacement && with_reference == o.with_reference &&
              sequence == o.sequence && values.size() == o.values.size() &&
-             std::memcmp(values.data(), o.values.data(), values.size() * sizeof(float)) == 0;
+             (values.empty() ||  // memcmp must not get an empty vector's null data()
+              std::memcmp(values.data(), o.values.data(), values.size() * sizeof(float)) == 0);
     }
   };
   std::vector<Kept> frames;
