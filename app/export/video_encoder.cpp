@@ -303,6 +303,7 @@ bool VideoEncoder::finish(std::string& error) {
     return false;
   }
   int rc = av_write_trailer(impl_->container);
+  impl_->header_written = false;  // written once, even if closing fails
   if (rc >= 0) rc = avio_closep(&impl_->container->pb);
   if (rc < 0) {
     error = "cannot finish " + part_path().string() + ": " + av_error(rc);
@@ -322,6 +323,9 @@ bool VideoEncoder::finish(std::string& error) {
 
 void VideoEncoder::abort() {
   if (!impl_) return;
+  // Some muxers free what they hold back (GIF: the last packet) only in the trailer; the
+  // part file it goes into is deleted below.
+  if (impl_->header_written) av_write_trailer(impl_->container);
   impl_.reset();
   std::error_code ec;
   std::filesystem::remove(part_path(), ec);
