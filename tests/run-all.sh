@@ -17,10 +17,9 @@ root=$(pwd)
 # ccache keys on paths below this directory relatively: a fresh clone anywhere reuses the
 # objects another tree of the project compiled on this machine.
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
-# Default: the stages verified green on the merged code (release, tsan, fuzz at 30 s a
-# target, soak, wine: the Windows cross-build under wine64). asan runs by name
-# (MOCAP_STAGES=asan) and joins the default once it has run green on it (issue 12).
-stages=${MOCAP_STAGES:-release tsan fuzz soak wine}
+# Default: every stage (release, asan, tsan, fuzz at 30 s a target, soak, wine: the Windows
+# cross-build under wine64).
+stages=${MOCAP_STAGES:-release asan tsan fuzz soak wine}
 fuzz_seconds=${MOCAP_FUZZ_SECONDS:-30}
 passed=0
 failed=0
@@ -96,8 +95,9 @@ stage_asan() {
   else record "build asan" 1; fi
 }
 stage_tsan() {
-  # Only the programs with threads: the net suite, the threads suite (LiveSource, the
-  # background loader, the demo sender, headless) and the programs they start.
+  # Only the programs with threads: the net suite (stream client, server, recorder writer),
+  # the threads suite (LiveSource, the background loader, the demo sender, the video encoder
+  # thread) and the programs they start.
   note "tsan: build"
   if build tsan mocap_net_tests mocap_thread_tests mocap-viewer mocap-stream-sim; then
     note "tsan: ctest -L 'net|threads'"; run_ctest tsan -E "^soak"
