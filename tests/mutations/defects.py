@@ -21,12 +21,8 @@ DEFECTS = {
         "rotation channels compose extrinsically (R = Rz*Rx*Ry for YXZ)",
         "unit golden",
         [("stream/model/euler.h",
-          "  glm::mat3 rotation = glm::mat3(1.0f);\n  bool identity = true;\n"
-          "  void then(Axis axis, float degrees) {\n"
-          "    rotation = identity ? about(axis, degrees) : rotation * about(axis, degrees);",
-          "  glm::mat3 rotation = glm::mat3(1.0f);\n  bool identity = true;\n"
-          "  void then(Axis axis, float degrees) {\n"
-          "    rotation = identity ? about(axis, degrees) : about(axis, degrees) * rotation;")]),
+          "r = r * rotation_about<Rotation>(axis_of(channels[k]), values[k]);",
+          "r = rotation_about<Rotation>(axis_of(channels[k]), values[k]) * r;")]),
     "recorder-drops-a-frame": (
         "the recorder silently drops the 8th frame it is given",
         "net",
@@ -80,27 +76,27 @@ DEFECTS = {
         "LeftHandIndex2 bends 2 degrees more about Z than its values say",
         "golden",
         [("stream/model/pose.cpp",
-          "  glm::mat4 m(r.rotation);\n",
-          '  if (joint.name == "LeftHandIndex2") r.then(Axis::Z, 2.0f);\n'
-          "  glm::mat4 m(r.rotation);\n")]),
-    "frame-time-span-miscounted": (
-        "the recorder's frame-time estimate divides each 8-frame span by 9 (Frame Time 11 % short)",
-        "net",
-        [("stream/net/recorder.cpp",
-          "spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan);",
-          "spans[n++] = static_cast<double>(b - a) * 1e-9 / static_cast<double>(kSpan + 1);")]),
+          "  glm::mat4 m(r);\n",
+          '  if (joint.name == "LeftHandIndex2") r = r * axis_rotation(Axis::Z, 2.0f);\n'
+          "  glm::mat4 m(r);\n")]),
+    "frame-time-mean-gap": (
+        "a take's frame time is its elapsed time over its frame count (bursts and pauses count)",
+        "unit net",
+        [("stream/net/rate_estimator.cpp",
+          "  return (closed_cxy_ + stretch_.cxy()) / (closed_cxx_ + stretch_.cxx());",
+          "  return static_cast<double>(last_t_ns_ - stretch_.t0) * 1e-9 / static_cast<double>(frames_);")]),
     "take-name-ignores-its-files": (
-        "a new take's name counts as free while its .avatar<k>/.part<n> files exist",
-        "unit threads",
+        "a take's .avatar<k>/.part<n> files do not count as its own (named free, not refused)",
+        "unit",
         [("stream/net/recorder.cpp",
-          "    if (it->path().filename().string().starts_with(prefix)) return true;",
-          "    if (it->path().filename().string() == prefix + \"bvh\") return true;")]),
+          "    if (is_take_suffix(middle)) return (folder / name).string();",
+          "    if (is_take_suffix(middle) && false) return (folder / name).string();")]),
     "existing-take-not-refused": (
         "a record name that exists is not refused up front (no message, only the writer's create fails)",
         "unit net",
         [("stream/net/recorder.cpp",
-          "  if (!request.overwrite && fs::exists(fs::symlink_status(path, ec)))",
-          "  if (false && !request.overwrite && fs::exists(fs::symlink_status(path, ec)))")]),
+          "    const std::string existing = existing_take_file(path);",
+          "    const std::string existing;")]),
     "burst-first-frame-only": (
         "of several frames arriving in one read only the first is decoded, the rest of the read dropped",
         "unit net",
