@@ -68,6 +68,14 @@ struct ViewerSettings {
   double curves_seconds = 10.0;           // live curves: how far back the plot reaches
 };
 
+// What a finished recording saved: avatar 0's frames and duration, the rate written.
+struct SavedTake {
+  std::uint64_t frames = 0;
+  double seconds = 0.0, hz = 0.0;
+  bool rate_measured = true;
+  int avatars = 0;
+};
+
 struct ConnectionView {
   enum class State : std::uint8_t { Disconnected, Connecting, Connected, Error, Retrying };
   State state = State::Disconnected;
@@ -101,12 +109,7 @@ struct ConnectionView {
   std::string record_error;
   std::string record_refused;  // why the last Start did not start (an existing file, no folder)
   std::string last_take;       // the last finished recording: the panel offers to open it
-  // What the last finished recording saved, said where the operator looks after Stop.
-  std::uint64_t last_take_frames = 0;  // avatar 0's
-  double last_take_seconds = 0.0;
-  double last_take_hz = 0.0;
-  bool last_take_rate_measured = true;
-  int last_take_avatars = 0;
+  SavedTake last_take_saved;   // what it saved, said where the operator looks after Stop
   // Sensors the health check flags, so the operator sees at once which one to check.
   struct SensorFlag {
     int avatar = 0;

@@ -421,30 +421,27 @@ void LiveSource::fill_recording_view(const RecorderStatus& r, viewer::Connection
   if (was_recording_ && !v.recording && !r.finishing && r.frames_written > 0 && r.error[0] == '\0')
     remember_last_take(r);
   was_recording_ = v.recording || r.finishing;
-  v.last_take = last_take_.path;
-  v.last_take_frames = last_take_.frames;
-  v.last_take_seconds = last_take_.seconds;
-  v.last_take_hz = last_take_.hz;
-  v.last_take_rate_measured = last_take_.rate_measured;
-  v.last_take_avatars = last_take_.avatars;
+  v.last_take = last_take_;
+  v.last_take_saved = last_take_saved_;
 }
 
 void LiveSource::remember_last_take(const RecorderStatus& r) {
-  last_take_ = LastTake{};
-  last_take_.path.assign(r.path.data());
+  last_take_.assign(r.path.data());
+  viewer::SavedTake& saved = last_take_saved_;
+  saved = viewer::SavedTake{};
   std::uint32_t avatars_seen = 0;  // a bit per avatar
   for (std::uint32_t i = 0; i < r.take_count; ++i) {
     const TakeStatus& t = r.takes[i];
     if (t.avatar < 32) avatars_seen |= 1u << t.avatar;
     if (t.avatar != 0) continue;
-    last_take_.frames += t.frames_on_disk;
-    last_take_.seconds += static_cast<double>(t.frames_on_disk) * t.frame_time;
+    saved.frames += t.frames_on_disk;
+    saved.seconds += static_cast<double>(t.frames_on_disk) * t.frame_time;
     if (t.part == 1) {
-      last_take_.hz = t.frame_time > 0.0 ? 1.0 / t.frame_time : 0.0;
-      last_take_.rate_measured = t.rate_measured;
+      saved.hz = t.frame_time > 0.0 ? 1.0 / t.frame_time : 0.0;
+      saved.rate_measured = t.rate_measured;
     }
   }
-  last_take_.avatars = std::popcount(avatars_seen);
+  saved.avatars = std::popcount(avatars_seen);
 }
 
 bool LiveSource::wait_for_frames(viewer::Scene& scene, const viewer::ViewerSettings& settings,

@@ -78,7 +78,7 @@ struct LiveOptions {
   // Where a take goes when the Connection panel names no file: a new timestamped name in
   // this folder (created on the first take). Empty: the current folder.
   std::filesystem::path takes_dir;
-  bool overwrite = false;  // --overwrite: a named take may replace an existing file
+  bool overwrite = false;         // --overwrite: a named take may replace an existing file
   double assumed_rate_hz = 60.0;  // written into a take whose rate cannot be measured
 };
 
@@ -143,15 +143,9 @@ class LiveSource {
   std::uint64_t connects_seen_ = 0;
   std::uint32_t layout_count_ = ~std::uint32_t{0};
   bool was_recording_ = false;
-  struct LastTake {
-    std::string path;
-    std::uint64_t frames = 0;
-    double seconds = 0.0, hz = 0.0;
-    bool rate_measured = true;
-    int avatars = 0;
-  };
   void remember_last_take(const RecorderStatus& r);
-  LastTake last_take_;
+  std::string last_take_;
+  viewer::SavedTake last_take_saved_;
 };
 
 }  // namespace mocap::app

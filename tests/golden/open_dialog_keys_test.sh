@@ -12,51 +12,17 @@ set -euo pipefail
 viewer=$1
 out=$2
 clip=$3
-for tool in Xvfb xdotool; do
-  command -v "$tool" > /dev/null || { echo "FAIL: $tool is not installed (third_party/install-deps.sh)"; exit 1; }
-done
-dir=$(mktemp -d "$out/open-dialog.XXXXXX")
+. "$(dirname "$0")/window_session.sh"
+open_display open-dialog 161 230
 mkdir -p "$dir/takes/inner"
 cp "$clip" "$dir/takes/a.bvh"
 cp "$clip" "$dir/takes/inner/c.bvh"
-display=""
-for n in $(seq 161 230); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "FAIL: no free X display number"; exit 1; }
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp > "$dir/xvfb.log" 2>&1 &
-xvfb=$!
-viewer_pid=""
-cleanup() {
-  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2> /dev/null || true
-  kill "$xvfb" 2> /dev/null || true
-}
-trap cleanup EXIT
-export DISPLAY=$display
-for _ in $(seq 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.1; done
 
 # Every step waits for the state the window reports ($MOCAP_TEST_STATE: one line, rewritten
 # after each frame whose state changed) instead of sleeping a guessed time: the machine may
 # run the window at 2 fps or at 60, and a key sent before the window can take it (not yet
 # focused, the path field not yet active, a file still loading) would be lost or land
 # elsewhere.
-state_file="$dir/ui-state"
-state() { cat "$state_file" 2> /dev/null || true; }
-# wait_for WHAT PATTERN...: every grep -E pattern must match the state line (60 s at most).
-wait_for() {
-  local what=$1
-  shift
-  for _ in $(seq 600); do
-    local line ok=1
-    line=$(state)
-    for p in "$@"; do grep -Eq -- "$p" <<< "$line" || { ok=0; break; }; done
-    [ $ok -eq 1 ] && return 0
-    sleep 0.1
-  done
-  echo "FAIL: $what: the window never reported '$*' (last state: $(state))"
-  cat "$dir/viewer.log"
-  exit 1
-}
 key() { xdotool key "$1"; }
 
 cd "$dir"

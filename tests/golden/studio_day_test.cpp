@@ -114,8 +114,9 @@ TEST_CASE("studio: a Start refused for an existing file of the take is said besi
   REQUIRE(pump_until(session, settings, [&] { return !session.connection().last_take.empty(); }));
   const viewer::ConnectionView& c = session.connection();
   CHECK(c.last_take == (dir / "hero2.bvh").string());
-  CHECK(c.last_take_frames >= 30);
-  CHECK(c.last_take_avatars == 1);
-  CHECK(c.last_take_hz == doctest::Approx(60.0).epsilon(0.005));  // the demo sends 60 Hz
-  CHECK(c.last_take_seconds == doctest::Approx(c.last_take_frames / 60.0).epsilon(0.01));
+  CHECK(c.last_take_saved.frames >= 30);
+  CHECK(c.last_take_saved.avatars == 1);
+  CHECK(c.last_take_saved.hz == doctest::Approx(60.0).epsilon(0.005));  // the demo sends 60 Hz
+  CHECK(c.last_take_saved.seconds ==
+        doctest::Approx(c.last_take_saved.frames / 60.0).epsilon(0.01));
 }

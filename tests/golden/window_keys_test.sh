@@ -8,38 +8,11 @@
 set -euo pipefail
 viewer=$1
 out=$2
-for tool in Xvfb xdotool; do
-  command -v "$tool" > /dev/null || { echo "FAIL: $tool is not installed (third_party/install-deps.sh)"; exit 1; }
-done
-dir=$(mktemp -d "$out/window-keys.XXXXXX")
-display=""
-for n in $(seq 91 160); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "FAIL: no free X display number"; exit 1; }
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp > "$dir/xvfb.log" 2>&1 &
-xvfb=$!
-viewer_pid=""
-cleanup() {
-  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2> /dev/null || true
-  kill "$xvfb" 2> /dev/null || true
-}
-trap cleanup EXIT
-export DISPLAY=$display
-for _ in $(seq 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.1; done
+. "$(dirname "$0")/window_session.sh"
+open_display window-keys 91 160
 
 # Each step waits for what the window reports ($MOCAP_TEST_STATE, one line rewritten after a
 # frame whose state changed) or for the files it writes, 60 s at most, not a guessed time.
-state_file="$dir/ui-state"
-wait_for() {  # wait_for WHAT PATTERN: the state line matches the grep -E PATTERN
-  for _ in $(seq 600); do
-    grep -Eq -- "$2" "$state_file" 2> /dev/null && return 0
-    sleep 0.1
-  done
-  echo "FAIL: $1: the window never reported '$2' (last state: $(cat "$state_file" 2> /dev/null))"
-  cat "$dir/viewer.log"
-  exit 1
-}
 shot_count() { ls mocap-viewer-*.png 2> /dev/null | wc -l; }
 
 cd "$dir"

@@ -7,38 +7,9 @@
 set -euo pipefail
 viewer=$1
 out=$2
-for tool in Xvfb xdotool; do
-  command -v "$tool" > /dev/null || { echo "FAIL: $tool is not installed (third_party/install-deps.sh)"; exit 1; }
-done
-dir=$(mktemp -d "$out/window-quit.XXXXXX")
-display=""
-for n in $(seq 231 299); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then display=":$n"; break; fi
-done
-[ -n "$display" ] || { echo "FAIL: no free X display number"; exit 1; }
-Xvfb "$display" -screen 0 1280x720x24 -nolisten tcp > "$dir/xvfb.log" 2>&1 &
-xvfb=$!
-viewer_pid=""
-cleanup() {
-  [ -n "$viewer_pid" ] && kill "$viewer_pid" 2> /dev/null || true
-  kill "$xvfb" 2> /dev/null || true
-}
-trap cleanup EXIT
-export DISPLAY=$display
-for _ in $(seq 50); do xdotool getdisplaygeometry > /dev/null 2>&1 && break; sleep 0.1; done
+. "$(dirname "$0")/window_session.sh"
+open_display window-quit 231 299
 
-state_file="$dir/ui-state"
-state() { cat "$state_file" 2> /dev/null || true; }
-# wait_for WHAT PATTERN: the state line matches the grep -E pattern (60 s at most).
-wait_for() {
-  for _ in $(seq 600); do
-    grep -Eq -- "$2" <<< "$(state)" && return 0
-    sleep 0.1
-  done
-  echo "FAIL: $1: the window never reported '$2' (last state: $(state))"
-  cat "$dir/viewer.log"
-  exit 1
-}
 frames_on_disk() { sed -n 's/^Frames: *\([0-9]*\).*/\1/p' "$dir/take.bvh" 2> /dev/null || echo 0; }
 # wait_frames_above N: the take's patched Frames: count passes N (60 s at most).
 wait_frames_above() {

@@ -123,9 +123,9 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
       // Beside the button that was pressed, so a refused take is no dead button.
       const bool exists = c.record_refused.find(" exists") != std::string::npos;
       ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.35f, 1));
-      ImGui::TextWrapped("Not started: %s.%s", c.record_refused.c_str(),
-                         exists ? " Type another name, or empty \"record to\" for a new take."
-                                : "");
+      ImGui::TextWrapped(
+          "Not started: %s.%s", c.record_refused.c_str(),
+          exists ? " Type another name, or empty \"record to\" for a new take." : "");
       ImGui::PopStyleColor();
     }
   } else {
@@ -161,16 +161,16 @@ void ConnectionPanel::draw_record_bar(PanelContext& ctx) {
 void ConnectionPanel::draw_last_take(PanelContext& ctx) {
   const ConnectionView& c = ctx.connection;
   if (!c.recording && !c.last_take.empty()) {
-    const auto s = static_cast<long long>(c.last_take_seconds + 0.5);
+    const auto s = static_cast<long long>(c.last_take_saved.seconds + 0.5);
     char rate[48];
-    if (c.last_take_rate_measured)
-      std::snprintf(rate, sizeof rate, "%.4g Hz", c.last_take_hz);
+    if (c.last_take_saved.rate_measured)
+      std::snprintf(rate, sizeof rate, "%.4g Hz", c.last_take_saved.hz);
     else
-      std::snprintf(rate, sizeof rate, "%.4g Hz (rate not measured)", c.last_take_hz);
+      std::snprintf(rate, sizeof rate, "%.4g Hz (rate not measured)", c.last_take_saved.hz);
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.55f, 0.9f, 0.55f, 1));
     ImGui::TextWrapped("saved %s: %llu frames, %lld:%02lld, %s, %d avatar%s", c.last_take.c_str(),
-                       static_cast<unsigned long long>(c.last_take_frames), s / 60, s % 60, rate,
-                       c.last_take_avatars, c.last_take_avatars == 1 ? "" : "s");
+                       static_cast<unsigned long long>(c.last_take_saved.frames), s / 60, s % 60,
+                       rate, c.last_take_saved.avatars, c.last_take_saved.avatars == 1 ? "" : "s");
     ImGui::PopStyleColor();
     if (ImGui::Button("Open take")) ctx.requests.open_take = c.last_take;
   }
