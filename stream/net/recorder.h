@@ -19,7 +19,7 @@
 #include "stream/model/frame.h"
 #include "stream/model/neuron_skeleton.h"
 #include "stream/model/skeleton.h"
-#include "stream/net/rate_estimator.h"
+#include "stream/analysis/rate_estimator.h"
 #include "stream/net/take_writer.h"
 
 namespace mocap {

@@ -82,7 +82,7 @@ DEFECTS = {
     "frame-time-mean-gap": (
         "a take's frame time is its elapsed time over its frame count (bursts and pauses count)",
         "unit net",
-        [("stream/net/rate_estimator.cpp",
+        [("stream/analysis/rate_estimator.cpp",
           "  return (closed_cxy_ + stretch_.cxy()) / (closed_cxx_ + stretch_.cxx());",
           "  return static_cast<double>(last_t_ns_ - stretch_.t0) * 1e-9 / static_cast<double>(frames_);")]),
     "take-name-ignores-its-files": (

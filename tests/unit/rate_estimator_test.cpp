@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <random>
 
-#include "stream/net/rate_estimator.h"
+#include "stream/analysis/rate_estimator.h"
 
 using namespace mocap;
 

@@ -1,5 +1,5 @@
 // RateEstimator: pooled least squares over the stretches between pauses (see the header).
-#include "stream/net/rate_estimator.h"
+#include "stream/analysis/rate_estimator.h"
 
 #include <algorithm>
 
