@@ -40,18 +40,24 @@ export MOCAP_WINE_DISPLAY=$display
 WINEPREFIX=${WINEPREFIX:-$mingw/wineprefix} /usr/lib/wine/wineserver -k 2>/dev/null
 WINEPREFIX=${WINEPREFIX:-$mingw/wineprefix} timeout 20 /usr/lib/wine/wineserver -w 2>/dev/null
 
+# The port a mocap-stream-sim started with --port 0 printed into LOG (10 s at most; empty if none).
+sender_port() {
+  local port=""
+  for _ in $(seq 100); do
+    port=$(sed -n 's/^port \([0-9][0-9]*\).*/\1/p' "$1" | head -n 1)
+    [ -n "$port" ] && break
+    sleep 0.1
+  done
+  echo "$port"
+}
+
 take=$work/take.bvh state=$work/state.txt
 rm -f "$take" "$work"/take.*.bvh "$state" "$state.log"
 # The sender holds its first frame until the window connects, then sends the clip once.
 timeout 120 "$linux/app/mocap-stream-sim" "$clip" --port 0 --rate 120 --wait --format text \
   >"$work/sender.log" 2>&1 &
 sender=$!
-port=""
-for _ in $(seq 100); do
-  port=$(sed -n 's/^port \([0-9][0-9]*\).*/\1/p' "$work/sender.log" | head -n 1)
-  [ -n "$port" ] && break
-  sleep 0.1
-done
+port=$(sender_port "$work/sender.log")
 [ -n "$port" ] || { fail "live window: the sender printed no port"; echo "$passed passed, $failed failed"; exit 1; }
 
 MOCAP_TEST_STATE=$state timeout 120 "$root/third_party/wine-run.sh" "$mingw/app/mocap-viewer.exe" \
@@ -105,12 +111,7 @@ ctrlc=$work/ctrl-c.bvh
 rm -f "$ctrlc" "$work/ctrl-c.sender.log"
 timeout 90 "$linux/app/mocap-stream-sim" "$clip" --port 0 --rate 120 --loop >"$work/ctrl-c.sender.log" 2>&1 &
 sender=$!
-port=""
-for _ in $(seq 100); do
-  port=$(sed -n 's/^port \([0-9][0-9]*\).*/\1/p' "$work/ctrl-c.sender.log" | head -n 1)
-  [ -n "$port" ] && break
-  sleep 0.1
-done
+port=$(sender_port "$work/ctrl-c.sender.log")
 "$root/third_party/wine-run.sh" "$mingw/app/mocap-viewer.exe" --headless --connect "127.0.0.1:$port" \
   --record "$ctrlc" >"$work/ctrl-c.log" 2>&1 &
 recorder=$!  # wine-run.sh execs wine64, which becomes mocap-viewer.exe: the same pid
